@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(ftcsynth VERSION 0.1.0 LANGUAGES C CXX)
+
+# ftcsynth: structured multi-model H-infinity synthesis of fault-tolerant multicopter
+# controllers (synth/), a deterministic header generator (codegen/), an embeddable runtime
+# (runtime/) and a nonlinear simulator (sim/). See README.md.
+
+option(FTC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FTC_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(FTC_BENCH_SLICOT "Link SLICOT into the benchmarks for side-by-side figures" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings for our own targets (not for dependencies).
+add_library(ftc_warnings INTERFACE)
+target_compile_options(ftc_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+add_subdirectory(runtime)
+add_subdirectory(synth)
+
+if(FTC_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(FTC_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

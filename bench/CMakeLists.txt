@@ -1,0 +1,13 @@
+# Benchmarks (Google Benchmark). Speed is measured here, never in timed tests.
+add_executable(bench_lti lti_bench.cc)
+target_link_libraries(bench_lti PRIVATE ftc::lti benchmark::benchmark ftc_warnings)
+if(FTC_BENCH_SLICOT)
+  find_library(SLICOT_LIBRARY slicot)
+  find_library(LAPACK_LIBRARY lapack)
+  find_library(BLAS_LIBRARY blas)
+  if(SLICOT_LIBRARY AND LAPACK_LIBRARY AND BLAS_LIBRARY)
+    target_compile_definitions(bench_lti PRIVATE FTC_HAVE_SLICOT=1)
+    target_link_libraries(bench_lti PRIVATE ${SLICOT_LIBRARY} ${LAPACK_LIBRARY} ${BLAS_LIBRARY})
+    message(STATUS "bench_lti: SLICOT found, AB13DD side-by-side enabled")
+  endif()
+endif()

@@ -1,0 +1,12 @@
+ftc_add_test(lti_state_space_test SOURCES state_space_test.cc LIBS ftc::lti)
+ftc_add_test(lti_interconnect_test SOURCES interconnect_test.cc LIBS ftc::lti)
+ftc_add_test(lti_frequency_response_test SOURCES frequency_response_test.cc LIBS ftc::lti)
+ftc_add_test(lti_hinf_norm_test SOURCES hinf_norm_test.cc LIBS ftc::lti)
+ftc_add_test(lti_poles_test SOURCES poles_test.cc LIBS ftc::lti)
+ftc_add_test(lti_lyapunov_test SOURCES lyapunov_test.cc LIBS ftc::lti)
+ftc_add_test(lti_pole_placement_test SOURCES pole_placement_test.cc LIBS ftc::lti)
+ftc_add_test(lti_step_response_test SOURCES step_response_test.cc LIBS ftc::lti)
+ftc_add_test(lti_margins_test SOURCES margins_test.cc LIBS ftc::lti)
+# Comparison with GNU Octave's control package (SLICOT) on random systems; the reference
+# numbers are committed in tests/lti/reference/, made by tests/lti/reference/make_reference.m.
+ftc_add_test(lti_octave_reference_test SOURCES octave_reference_test.cc LIBS ftc::lti yaml-cpp)
