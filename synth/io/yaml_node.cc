@@ -1,0 +1,227 @@
+#include "synth/io/yaml_node.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "synth/io/input_error.h"
+
+namespace ftc::io {
+namespace {
+
+int LineOf(const YAML::Node& n, int fallback) {
+  if (!n.IsDefined()) return fallback;
+  const YAML::Mark m = n.Mark();
+  return m.line >= 0 ? m.line + 1 : fallback;
+}
+
+// Rejects duplicate keys anywhere in the document (yaml-cpp keeps one silently).
+void CheckDuplicateKeys(const YAML::Node& n, const std::string& file) {
+  if (n.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& kv : n) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "<complex key>";
+      if (!seen.insert(key).second) {
+        throw InputError(file, LineOf(kv.first, 0), key, "", "duplicate key");
+      }
+      CheckDuplicateKeys(kv.second, file);
+    }
+  } else if (n.IsSequence()) {
+    for (const auto& e : n) CheckDuplicateKeys(e, file);
+  }
+}
+
+std::string Join(std::initializer_list<std::string_view> items) {
+  std::string out;
+  for (auto it = items.begin(); it != items.end(); ++it) {
+    if (it != items.begin()) out += ", ";
+    out += *it;
+  }
+  return out;
+}
+
+}  // namespace
+
+Node::Node(YAML::Node node, std::shared_ptr<const std::string> file, std::string path, int line)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), line_(line) {}
+
+Node Node::LoadString(const std::string& text, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "",
+                     "syntax error: " + e.msg);
+  }
+  CheckDuplicateKeys(root, name);
+  return Node(root, std::make_shared<const std::string>(name), "", LineOf(root, 1));
+}
+
+Node Node::LoadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", "", "cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path, 0, "", "", "cannot read file");
+  return LoadString(text.str(), path);
+}
+
+Node Node::Child(const YAML::Node& child, std::string path) const {
+  return Node(child, file_, std::move(path), LineOf(child, line_));
+}
+
+bool Node::Has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined();
+}
+
+Node Node::operator[](const std::string& key) const {
+  const std::string child_path = path_.empty() ? key : path_ + "." + key;
+  if (!node_.IsMap()) {
+    throw InputError(file(), line_, path_.empty() ? "<document>" : path_, ValueText(),
+                     "expected a mapping with key '" + key + "'");
+  }
+  const YAML::Node child = node_[key];
+  if (!child.IsDefined()) throw InputError(file(), line_, child_path, "", "missing key");
+  return Child(child, child_path);
+}
+
+std::optional<Node> Node::Optional(const std::string& key) const {
+  if (!Has(key)) return std::nullopt;
+  return (*this)[key];
+}
+
+std::vector<std::string> Node::Keys() const {
+  if (!node_.IsMap()) Fail("expected a mapping");
+  std::vector<std::string> keys;
+  for (const auto& kv : node_) keys.push_back(kv.first.Scalar());
+  return keys;
+}
+
+void Node::ExpectOnlyKeys(std::initializer_list<std::string_view> allowed) const {
+  if (!node_.IsMap()) Fail("expected a mapping");
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      throw InputError(file(), LineOf(kv.first, line_), path_.empty() ? key : path_ + "." + key,
+                       "", "unknown key (expected one of: " + Join(allowed) + ")");
+    }
+  }
+}
+
+std::size_t Node::size() const {
+  if (!node_.IsSequence()) Fail("expected a list");
+  return node_.size();
+}
+
+Node Node::At(std::size_t index) const {
+  if (!node_.IsSequence() || index >= node_.size()) Fail("expected a list with element " + std::to_string(index));
+  return Child(node_[index], path_ + "[" + std::to_string(index) + "]");
+}
+
+std::string Node::ValueText() const {
+  if (!node_.IsDefined()) return "";
+  if (node_.IsScalar()) return node_.Scalar();
+  if (node_.IsNull()) return "null";
+  YAML::Emitter e;
+  e.SetMapFormat(YAML::Flow);
+  e.SetSeqFormat(YAML::Flow);
+  e << node_;
+  return e.c_str();
+}
+
+void Node::Fail(const std::string& reason) const {
+  throw InputError(file(), line_, path_.empty() ? "<document>" : path_, ValueText(), reason);
+}
+
+double Node::AsDouble() const {
+  if (!node_.IsScalar()) Fail("expected a number");
+  const std::string& s = node_.Scalar();
+  const char* begin = s.data();
+  const char* end = s.data() + s.size();
+  if (begin != end && *begin == '+') ++begin;
+  double value = 0.0;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc() || ptr != end || begin == end) Fail("expected a number");
+  if (!std::isfinite(value)) Fail("expected a finite number");
+  return value;
+}
+
+double Node::AsPositiveDouble() const {
+  const double v = AsDouble();
+  if (!(v > 0.0)) Fail("must be positive");
+  return v;
+}
+
+double Node::AsNonNegativeDouble() const {
+  const double v = AsDouble();
+  if (v < 0.0) Fail("must not be negative");
+  return v;
+}
+
+long Node::AsInt() const {
+  if (!node_.IsScalar()) Fail("expected an integer");
+  const std::string& s = node_.Scalar();
+  long value = 0;
+  const char* begin = s.data();
+  const char* end = s.data() + s.size();
+  if (begin != end && *begin == '+') ++begin;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc() || ptr != end || begin == end) Fail("expected an integer");
+  return value;
+}
+
+bool Node::AsBool() const {
+  if (node_.IsScalar()) {
+    const std::string& s = node_.Scalar();
+    if (s == "true") return true;
+    if (s == "false") return false;
+  }
+  Fail("expected true or false");
+}
+
+std::string Node::AsString() const {
+  if (!node_.IsScalar()) Fail("expected a string");
+  return node_.Scalar();
+}
+
+std::vector<double> Node::AsVector() const {
+  if (node_.IsScalar()) return {AsDouble()};
+  if (!node_.IsSequence()) Fail("expected a list of numbers");
+  std::vector<double> v;
+  v.reserve(node_.size());
+  for (std::size_t i = 0; i < node_.size(); ++i) v.push_back(At(i).AsDouble());
+  return v;
+}
+
+Eigen::MatrixXd Node::AsMatrix() const {
+  if (node_.IsScalar()) return Eigen::MatrixXd::Constant(1, 1, AsDouble());
+  if (!node_.IsSequence()) Fail("expected a matrix as a list of rows");
+  const std::size_t rows = node_.size();
+  if (rows == 0) return Eigen::MatrixXd(0, 0);
+  // A flat list of numbers is a single row.
+  if (node_[0].IsScalar()) {
+    const std::vector<double> v = AsVector();
+    return Eigen::Map<const Eigen::RowVectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  }
+  Eigen::MatrixXd M;
+  for (std::size_t i = 0; i < rows; ++i) {
+    const Node row = At(i);
+    if (!row.IsSequence()) row.Fail("expected a row (a list of numbers)");
+    const std::vector<double> v = row.AsVector();
+    if (i == 0) {
+      M.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(v.size()));
+    } else if (static_cast<Eigen::Index>(v.size()) != M.cols()) {
+      row.Fail("row has " + std::to_string(v.size()) + " entries, the first row has " +
+               std::to_string(M.cols()));
+    }
+    for (std::size_t j = 0; j < v.size(); ++j) {
+      M(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = v[j];
+    }
+  }
+  return M;
+}
+
+}  // namespace ftc::io
