@@ -5,4 +5,5 @@
 #   cli/  the ftcsynth command: argument parsing only, calls the libraries
 add_subdirectory(lti)
 add_subdirectory(io)
+add_subdirectory(goals)
 add_subdirectory(cli)

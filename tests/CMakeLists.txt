@@ -11,5 +11,6 @@ endfunction()
 
 add_subdirectory(lti)
 add_subdirectory(io)
+add_subdirectory(goals)
 add_subdirectory(cli)
 add_subdirectory(runtime)

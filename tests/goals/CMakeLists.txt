@@ -1,0 +1,1 @@
+ftc_add_test(goals_weight_fit_test SOURCES weight_fit_test.cc LIBS ftc::goals)
