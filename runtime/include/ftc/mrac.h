@@ -1,0 +1,123 @@
+// ftc/mrac.h - MRAC augmentation of the FTC law (paper section 4, eqs. 18-23), with the errata of
+// /work/shared/design.md applied.
+//
+//   (18) x' = A x + B Lambda v + B_r r ,  x = [z zdot e_zI | phi p | theta q | psi r e_psiI] (10
+//        states; the paper prints 9), r = [z_r u_y^b u_x^b psi_r], v = [T L M N]
+//   (19) v = v0 + v_ad ,  v0 = Upsilon_0 v_bar (the FTC law's physical output, hover thrust included)
+//   (21) x_ref' = A_ref x_ref + B_r r ,  A_ref = A - B Upsilon_0 K_0 (Remark 1; kMracAref)
+//   (22) v_ad = -Theta_hat v0
+//   (23) adaptive law. With e = x_ref - x (the paper's definition) and Theta_hat multiplying v0 from
+//        the left as in (22), the Lyapunov function V = e^T P e + tr(Lambda dTheta Gamma^-1 dTheta^T)
+//        gives V' = -e^T Q e for
+//            Theta_hat' = -(B^T P e) (Gamma v0)^T ,   i.e. row i:  theta_i' = Gamma y_i,
+//            y_i = -(B^T P e)_i v0 .
+//        This is the transpose of the printed Gamma v0 e^T P B (which is Lavretsky's convention
+//        v_ad = -Theta^T v0) with the sign corrected (the printed sign diverges, see design.md).
+//        P solves P A_ref + A_ref^T P = -Q (kMracP; the printed transpose is a misprint).
+// Each row theta_i of Theta_hat is bounded by the Gamma-projection operator (projection.h) to
+// |theta_i| <= kMracThetaMax, so it cannot drift. While a rotor or virtual input is saturated
+// the caller passes freeze = true and Theta_hat is held (adaptation under saturation wound up and
+// crashed case 1 in the reference simulation, design.md). The reference model is discretised
+// exactly (zero-order hold on r) at construction; e is formed from x_ref(k) and x(k).
+#pragma once
+
+#include "ftc/airframe_contract.h"
+#include "ftc/discretize.h"
+#include "ftc/matrix.h"
+#include "ftc/projection.h"
+#include "ftc/status.h"
+
+namespace ftc {
+
+template <typename S, typename AF>
+class Mrac {
+ public:
+  static constexpr int kN = kMracStates;
+  using State = Vector<S, kN>;
+
+  explicit Mrac(S dt)
+      : disc_(zoh(Matrix<S, kN, kN>::from(AF::kMracAref), Matrix<S, kN, 4>::from(AF::kMracBr), dt)),
+        btp_(Matrix<S, kN, 4>::from(AF::kMracB).transpose() * Matrix<S, kN, kN>::from(AF::kMracP)),
+        theta_max_(static_cast<S>(AF::kMracThetaMax)),
+        eps_(static_cast<S>(AF::kMracProjEpsilon)),
+        dt_(dt) {
+    for (int j = 0; j < 4; ++j) gamma_[j] = static_cast<S>(AF::kMracGamma[j]);
+    xref_ = State::zero();
+    clear_theta();
+  }
+
+  void set_enabled(bool on) {
+    if (!on) clear_theta();
+    enabled_ = on;
+  }
+  bool enabled() const { return enabled_; }
+
+  /// Restarts the reference model at the plant state and clears Theta_hat.
+  void reset(const State& x) {
+    xref_ = x;
+    clear_theta();
+  }
+
+  /// eqs. (19), (22): v = v0 - Theta_hat v0 (= v0 when disabled).
+  void augment(const S (&v0)[4], S (&v)[4]) const {
+    for (int i = 0; i < 4; ++i) {
+      S s = v0[i];
+      if (enabled_)
+        for (int j = 0; j < 4; ++j) s -= theta_[i][j] * v0[j];
+      v[i] = s;
+    }
+  }
+
+  /// eq. (23) (corrected) with projection, then eq. (21) one step ahead. freeze: saturation.
+  [[nodiscard]] Status update(const State& x, const S (&r)[4], const S (&v0)[4], bool freeze) {
+    Status st;
+    if (!enabled_) {
+      xref_ = x;  // track the plant so that enabling starts with e = 0
+      return st;
+    }
+    if (freeze) {
+      st.set(StatusBit::kAdaptationFrozen);
+    } else {
+      const State e = xref_ - x;
+      for (int i = 0; i < 4; ++i) {
+        S bpe = S(0);  // (B^T P e)_i
+        for (int k = 0; k < kN; ++k) bpe += btp_.a[i][k] * e.a[k][0];
+        S y[4];
+        for (int j = 0; j < 4; ++j) y[j] = -bpe * v0[j];
+        if (projected_step(theta_[i], y, gamma_, theta_max_, eps_, dt_))
+          st.set(StatusBit::kProjectionActive);
+      }
+    }
+    State next = disc_.ad * xref_;
+    for (int i = 0; i < kN; ++i)
+      for (int j = 0; j < 4; ++j) next.a[i][0] += disc_.bd.a[i][j] * r[j];
+    xref_ = next;
+    return st;
+  }
+
+  const State& reference_state() const { return xref_; }
+  const S (&theta() const)[4][4] { return theta_; }
+  const Discrete<S, kN, 4>& discrete_model() const { return disc_; }
+  const Matrix<S, 4, kN>& btp() const { return btp_; }
+  /// For tests and warm starts: sets Theta_hat as given (no projection applied here).
+  void set_theta(const S (&t)[4][4]) {
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) theta_[i][j] = t[i][j];
+  }
+
+ private:
+  void clear_theta() {
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) theta_[i][j] = S(0);
+  }
+
+  Discrete<S, kN, 4> disc_;
+  Matrix<S, 4, kN> btp_;  // B^T P
+  S gamma_[4];
+  S theta_max_, eps_, dt_;
+  State xref_;
+  S theta_[4][4];
+  bool enabled_ = true;
+};
+
+}  // namespace ftc

@@ -1,0 +1,20 @@
+// ftc_runtime.h - umbrella header of the embeddable fault-tolerant controller runtime.
+#pragma once
+
+#include "ftc/airframe_contract.h"
+#include "ftc/allocation.h"
+#include "ftc/cholesky.h"
+#include "ftc/command_filter.h"
+#include "ftc/controller.h"
+#include "ftc/discretize.h"
+#include "ftc/fdd_speed.h"
+#include "ftc/ftc_law.h"
+#include "ftc/gain_schedule.h"
+#include "ftc/lve.h"
+#include "ftc/mapping.h"
+#include "ftc/matrix.h"
+#include "ftc/mrac.h"
+#include "ftc/projection.h"
+#include "ftc/status.h"
+#include "ftc/tskf.h"
+#include "ftc/tskf_lae.h"
