@@ -53,6 +53,7 @@ template <typename S>
 struct ControllerConfig {
   S dt = S(0.0025);                         ///< control period (s)
   bool mrac_enabled = true;                 ///< MRAC augmentation on/off (section 4)
+  bool mrac_diagonal = true;                ///< diagonal Theta_hat (see Mrac::set_diagonal)
   bool freeze_adaptation_when_saturated = true;
   bool fault_aware_allocation = false;      ///< (B_CA diag(1 - LAE))^+ instead of B_CA^+
   /// With fault-aware allocation the allocation restores the lost effectiveness, so by default
@@ -104,6 +105,7 @@ class Controller {
     g_ = static_cast<S>(AF::kGravity);
     alloc_.set_fault_aware(cfg.fault_aware_allocation);
     mrac_.set_enabled(cfg.mrac_enabled);
+    mrac_.set_diagonal(cfg.mrac_diagonal);
     for (int i = 0; i < N; ++i) {
       lae_[i] = S(0);
       lae_ext_[i] = S(0);

@@ -46,6 +46,19 @@ class Mrac {
     clear_theta();
   }
 
+  /// Structure of Theta_hat. Diagonal (default): Lambda is diagonal (eq. 18), so the ideal
+  /// Theta = I - Lambda^{-1} is diagonal and only theta_ii' = -Gamma_i v0_i (B^T P e)_i is kept (the
+  /// same Lyapunov argument holds term by term). Full: all 16 entries adapt; the thrust column
+  /// (v0_T ~ m g) then drives the moment rows hard, which destabilised our closed-loop tests.
+  void set_diagonal(bool on) {
+    diagonal_ = on;
+    if (on)
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+          if (i != j) theta_[i][j] = S(0);
+  }
+  bool diagonal() const { return diagonal_; }
+
   void set_enabled(bool on) {
     if (!on) clear_theta();
     enabled_ = on;
@@ -83,7 +96,7 @@ class Mrac {
         S bpe = S(0);  // (B^T P e)_i
         for (int k = 0; k < kN; ++k) bpe += btp_.a[i][k] * e.a[k][0];
         S y[4];
-        for (int j = 0; j < 4; ++j) y[j] = -bpe * v0[j];
+        for (int j = 0; j < 4; ++j) y[j] = (diagonal_ && j != i) ? S(0) : -bpe * v0[j];
         if (projected_step(theta_[i], y, gamma_, theta_max_, eps_, dt_))
           st.set(StatusBit::kProjectionActive);
       }
@@ -118,6 +131,7 @@ class Mrac {
   State xref_;
   S theta_[4][4];
   bool enabled_ = true;
+  bool diagonal_ = true;
 };
 
 }  // namespace ftc
