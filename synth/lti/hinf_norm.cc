@@ -1,1 +1,305 @@
-// placeholder: being implemented
+#include "synth/lti/hinf_norm.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+
+#include "synth/lti/frequency_response.h"
+
+namespace ftc::lti {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Relative width below which the imaginary-axis test of step 3 accepts an eigenvalue.
+constexpr double kImaginaryRelTol = 1e-6;
+// Brent's stopping tolerance, relative in w: for a resonance of damping zeta the peak value
+// errs by about (kBrentRelTol / zeta)^2 relative, 1e-14 at zeta = 1e-4.
+constexpr double kBrentRelTol = 1e-11;
+constexpr int kBrentMaxIter = 100;
+constexpr int kBracketMaxSteps = 60;
+constexpr double kGolden = 0.3819660112501051;  // (3 - sqrt(5)) / 2
+constexpr double kPhi = 1.618033988749895;
+
+// The eigenvalues of a real quasi-triangular Schur form T (1 x 1 and 2 x 2 diagonal blocks;
+// Eigen's RealSchur leaves only complex-conjugate pairs in 2 x 2 blocks).
+void SchurEigenvalues(const Eigen::MatrixXd& T, std::vector<std::complex<double>>& out) {
+  out.clear();
+  const Eigen::Index n = T.rows();
+  Eigen::Index i = 0;
+  while (i < n) {
+    if (i + 1 == n || T(i + 1, i) == 0.0) {
+      out.emplace_back(T(i, i), 0.0);
+      ++i;
+      continue;
+    }
+    // Block [a b; c d]: lambda = d + p +- j z, p = (a - d)/2, z = sqrt(|p^2 + b c|) (as Eigen's
+    // EigenSolver, with the same overflow-safe scaling).
+    const double p = 0.5 * (T(i, i) - T(i + 1, i + 1));
+    const double t0 = T(i + 1, i);
+    const double t1 = T(i, i + 1);
+    const double maxval = std::max({std::abs(p), std::abs(t0), std::abs(t1)});
+    const double p0 = p / maxval;
+    const double z = maxval * std::sqrt(std::abs(p0 * p0 + (t0 / maxval) * (t1 / maxval)));
+    out.emplace_back(T(i + 1, i + 1) + p, z);
+    out.emplace_back(T(i + 1, i + 1) + p, -z);
+    i += 2;
+  }
+}
+
+// Evaluates w -> sigma_max(G(jw)) with one workspace, counting calls.
+class Gain {
+ public:
+  explicit Gain(const FrequencyResponse& fr) : fr_(fr) {}
+  double operator()(double w) {
+    ++evaluations_;
+    return fr_.MaxSingularValue(w, ws_);
+  }
+  int evaluations() const { return evaluations_; }
+
+ private:
+  const FrequencyResponse& fr_;
+  FrequencyResponse::Workspace ws_;
+  int evaluations_ = 0;
+};
+
+struct Point {
+  double w;
+  double f;
+};
+
+// Brent's method for a local maximum of f on [a, b] starting from x in [a, b] with f(x) = fx
+// (R.P. Brent, "Algorithms for Minimization without Derivatives", 1973, ch. 5, procedure
+// localmin, applied to -f). Never returns a point worse than x.
+Point BrentMaximise(Gain& f, double a, double b, Point x0) {
+  double x = x0.w, w = x0.w, v = x0.w;
+  double fx = -x0.f, fw = fx, fv = fx;  // minimise -f
+  double d = 0.0, e = 0.0;
+  const double abs_tol = 1e-3 * kBrentRelTol * (b - a) + std::numeric_limits<double>::min();
+  for (int it = 0; it < kBrentMaxIter; ++it) {
+    const double xm = 0.5 * (a + b);
+    const double tol1 = kBrentRelTol * std::abs(x) + abs_tol;
+    const double tol2 = 2.0 * tol1;
+    if (std::abs(x - xm) <= tol2 - 0.5 * (b - a)) break;  // |x - m| <= 2 tol - (b - a)/2
+    bool golden = true;
+    if (std::abs(e) > tol1) {
+      // Parabola through (x, fx), (w, fw), (v, fv): step p / q.
+      double r = (x - w) * (fx - fv);
+      double q = (x - v) * (fx - fw);
+      double p = (x - v) * q - (x - w) * r;
+      q = 2.0 * (q - r);
+      if (q > 0.0) p = -p;
+      q = std::abs(q);
+      const double etemp = e;
+      e = d;
+      if (std::abs(p) < std::abs(0.5 * q * etemp) && p > q * (a - x) && p < q * (b - x)) {
+        d = p / q;  // parabolic step
+        const double u = x + d;
+        if (u - a < tol2 || b - u < tol2) d = (xm >= x) ? tol1 : -tol1;
+        golden = false;
+      }
+    }
+    if (golden) {
+      e = (x >= xm) ? a - x : b - x;
+      d = kGolden * e;  // golden-section step into the larger part
+    }
+    const double u = (std::abs(d) >= tol1) ? x + d : x + (d > 0.0 ? tol1 : -tol1);
+    const double fu = -f(u);
+    if (fu <= fx) {
+      if (u >= x) a = x; else b = x;
+      v = w; fv = fw;
+      w = x; fw = fx;
+      x = u; fx = fu;
+    } else {
+      if (u < x) a = u; else b = u;
+      if (fu <= fw || w == x) {
+        v = w; fv = fw;
+        w = u; fw = fu;
+      } else if (fu <= fv || v == x || v == w) {
+        v = u; fv = fu;
+      }
+    }
+  }
+  return {x, -fx};
+}
+
+// A local maximum of f near x0 > 0: bracket by golden expansion from x0 +- h (kept in w >= 0),
+// then Brent. Never returns a point worse than x0.
+Point LocalMaximum(Gain& f, Point x0, double h) {
+  double lo = std::max(0.0, x0.w - h);
+  double hi = x0.w + h;
+  const double flo = f(lo);
+  const double fhi = f(hi);
+  if (x0.f >= flo && x0.f >= fhi) return BrentMaximise(f, lo, hi, x0);
+  // Walk uphill: (a, m, b) with f(m) > f(a) until f(b) <= f(m).
+  const bool right = fhi >= flo;
+  double a = x0.w;
+  Point m = right ? Point{hi, fhi} : Point{lo, flo};
+  for (int k = 0; k < kBracketMaxSteps; ++k) {
+    double b = m.w + kPhi * (m.w - a);
+    if (b <= 0.0) b = 0.0;
+    const double fb = f(b);
+    if (fb <= m.f) {
+      return right ? BrentMaximise(f, a, b, m) : BrentMaximise(f, b, a, m);
+    }
+    if (b == 0.0) return {b, fb};  // increasing towards DC: w = 0 is the stationary point
+    a = m.w;
+    m = {b, fb};
+  }
+  return m;  // no bracket within the step cap (a gain still rising at huge w): best seen
+}
+
+// H(gamma) of the header, for the realisation (A, B, C, D).
+void BuildHamiltonian(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,
+                      const Eigen::MatrixXd& D, double gamma, Eigen::MatrixXd& H) {
+  const Eigen::Index n = A.rows();
+  const Eigen::Index m = B.cols();
+  const Eigen::Index p = C.rows();
+  const double g2 = gamma * gamma;
+  H.resize(2 * n, 2 * n);
+  // -R = gamma^2 I - D^T D and -S = gamma^2 I - D D^T are positive definite for gamma > sigma(D).
+  Eigen::MatrixXd minus_r = g2 * Eigen::MatrixXd::Identity(m, m);
+  minus_r.noalias() -= D.transpose() * D;
+  Eigen::MatrixXd minus_s = g2 * Eigen::MatrixXd::Identity(p, p);
+  minus_s.noalias() -= D * D.transpose();
+  const Eigen::LDLT<Eigen::MatrixXd> lr(minus_r);
+  const Eigen::LDLT<Eigen::MatrixXd> ls(minus_s);
+  // W = (-R)^{-1} [D^T C, B^T] so that -R^{-1} D^T C = W_1 and -R^{-1} B^T = W_2.
+  const Eigen::MatrixXd rinv_dtc = lr.solve(D.transpose() * C);  // (-R)^{-1} D^T C
+  const Eigen::MatrixXd rinv_bt = lr.solve(B.transpose());       // (-R)^{-1} B^T
+  const Eigen::MatrixXd sinv_c = ls.solve(C);                     // (-S)^{-1} C
+  auto h11 = H.topLeftCorner(n, n);
+  h11 = A;
+  h11.noalias() += B * rinv_dtc;                                  // H11 = A - B R^{-1} D^T C
+  H.topRightCorner(n, n).noalias() = gamma * (B * rinv_bt);       // H12 = -gamma B R^{-1} B^T
+  H.bottomLeftCorner(n, n).noalias() = -gamma * (C.transpose() * sinv_c);  // H21 = gamma C^T S^{-1} C
+  H.bottomRightCorner(n, n) = -H.topLeftCorner(n, n).transpose();  // H22 = -A^T + C^T D R^{-1} B^T
+}
+
+}  // namespace
+
+HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
+  if (const std::string problem = sys.Validate(); !problem.empty()) {
+    throw std::invalid_argument("HinfNorm: " + problem);
+  }
+  const double tol = options.relative_tolerance;
+  if (!(tol >= 0.0 && tol < 1.0) || options.max_iterations < 1) {
+    std::ostringstream o;
+    o << "HinfNorm: need 0 <= relative_tolerance < 1 and max_iterations >= 1, got "
+      << tol << " and " << options.max_iterations;
+    throw std::invalid_argument(o.str());
+  }
+  const Eigen::Index n = sys.A.rows();
+  // Static gain: G(s) = D everywhere; the supremum is attained at w = 0 (and everywhere).
+  const double sigma_d = MaxSingularValue(Eigen::MatrixXcd(sys.D.cast<std::complex<double>>()));
+  if (n == 0) return {sigma_d, 0.0, true, 0, true};
+
+  const FrequencyResponse fr(sys);  // balanced Hessenberg realisation (H_A, B_h, C_h, D)
+  const Eigen::MatrixXd& a = fr.hessenberg();
+  const Eigen::MatrixXd& b = fr.input_matrix();
+  const Eigen::MatrixXd& c = fr.output_matrix();
+  const Eigen::MatrixXd& d = fr.feedthrough();
+
+  // Poles: real Schur form of the (already Hessenberg) A, eigenvalues only.
+  Eigen::RealSchur<Eigen::MatrixXd> schur_a(n);
+  schur_a.computeFromHessenberg(a, Eigen::MatrixXd(), /*computeU=*/false);
+  if (schur_a.info() != Eigen::Success) {
+    throw std::runtime_error("HinfNorm: the QR algorithm for the eigenvalues of A did not converge");
+  }
+  std::vector<std::complex<double>> poles;
+  poles.reserve(static_cast<std::size_t>(2 * n));
+  SchurEigenvalues(schur_a.matrixT(), poles);
+  double max_abs = 0.0, max_re = -kInf;
+  for (const auto& p : poles) {
+    max_abs = std::max(max_abs, std::abs(p));
+    max_re = std::max(max_re, p.real());
+  }
+  if (max_re >= -1000.0 * kEps * max_abs) return {kInf, kNaN, false, 0, true};
+
+  // Step 1: lower bound from D (w = inf), DC and the pole test frequencies.
+  Gain gain(fr);
+  Point best{kInf, sigma_d};
+  double best_h = 0.0;  // bracket half-width for the local refinement at best.w
+  if (const double g0 = gain(0.0); g0 > best.f) best = {0.0, g0};
+  for (const auto& p : poles) {
+    if (p.imag() < 0.0) continue;
+    const double mag = std::abs(p);
+    const double rat = std::abs(p.real()) / mag;
+    const double wp = mag * std::sqrt(std::max(0.25, 1.0 - 2.0 * rat * rat));  // test frequency
+    const double gp = gain(wp);
+    if (gp > best.f) {
+      best = {wp, gp};
+      // The resonance of p is about |Re p| wide; keep the bracket within [1e-6, 0.1] wp.
+      best_h = std::clamp(std::abs(p.real()), 1e-6 * wp, 0.1 * wp);
+    }
+  }
+  if (best.f == 0.0) return {0.0, 0.0, true, 0, true};  // G == 0
+  if (best.w > 0.0 && std::isfinite(best.w)) best = LocalMaximum(gain, best, best_h);
+
+  // Steps 2-4: Hamiltonian level-set iteration.
+  Eigen::MatrixXd ham;
+  Eigen::RealSchur<Eigen::MatrixXd> schur_h(2 * n);
+  std::vector<std::complex<double>> eig;
+  eig.reserve(static_cast<std::size_t>(2 * n));
+  std::vector<double> cand;
+  cand.reserve(static_cast<std::size_t>(2 * n + 1));
+  int iterations = 0;
+  bool converged = false;
+  while (iterations < options.max_iterations) {
+    ++iterations;
+    const double gamma = (1.0 + 2.0 * tol) * best.f;  // gamma = (1 + 2 tol) gamma_lb
+    BuildHamiltonian(a, b, c, d, gamma, ham);
+    BalanceDiagonal(ham);  // exact similarity: same eigenvalues, better conditioned QR
+    const double ham_norm1 = ham.cwiseAbs().colwise().sum().maxCoeff();
+    schur_h.compute(ham, /*computeU=*/false);
+    if (schur_h.info() != Eigen::Success) {
+      throw std::runtime_error("HinfNorm: the QR algorithm for the Hamiltonian did not converge");
+    }
+    SchurEigenvalues(schur_h.matrixT(), eig);
+    // Step 3: candidate imaginary eigenvalues j w, w > 0.
+    cand.clear();
+    cand.push_back(0.0);
+    for (const auto& l : eig) {
+      if (l.imag() <= 0.0) continue;
+      if (std::abs(l.real()) <= kImaginaryRelTol * std::abs(l) + 100.0 * kEps * ham_norm1) {
+        cand.push_back(l.imag());
+      }
+    }
+    if (cand.size() == 1) {
+      converged = true;  // no imaginary eigenvalue: sigma_max < gamma for every w
+      break;
+    }
+    std::sort(cand.begin(), cand.end());
+    // Step 4: midpoints m_i = (w_i + w_{i+1}) / 2, verified by evaluation.
+    Point mid_best{0.0, -1.0};
+    double lo = 0.0, hi = 0.0;
+    for (std::size_t i = 0; i + 1 < cand.size(); ++i) {
+      const double m = 0.5 * (cand[i] + cand[i + 1]);
+      const double gm = gain(m);
+      if (gm > mid_best.f) {
+        mid_best = {m, gm};
+        lo = cand[i];
+        hi = cand[i + 1];
+      }
+    }
+    // gamma_lb <- max_i sigma_max(G(j m_i)), refined inside its interval by Brent.
+    if (mid_best.f > best.f) best = BrentMaximise(gain, lo, hi, mid_best);
+    if (!(best.f > gamma)) {
+      // Every midpoint has sigma_max <= gamma: the candidates bound no interval where
+      // sigma_max > gamma, so gamma_lb <= ||G||_inf <= gamma.
+      converged = true;
+      break;
+    }
+  }
+  return {best.f, best.w, true, iterations, converged};
+}
+
+}  // namespace ftc::lti

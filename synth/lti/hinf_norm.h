@@ -1,0 +1,79 @@
+#pragma once
+// H-infinity norm of a continuous-time LTI system
+//
+//     ||G||_inf = sup_{w >= 0} sigma_max(G(jw)),   G(s) = D + C (sI - A)^{-1} B,
+//
+// for an asymptotically stable A (every eigenvalue with Re < 0); +infinity otherwise.
+//
+// Method: the level-set ("gamma") iteration of
+//   [BS]  N.A. Bruinsma and M. Steinbuch, "A fast algorithm to compute the H-infinity norm of a
+//         transfer function matrix", Systems & Control Letters 14 (1990) 287-293,
+//   [BB]  S. Boyd and V. Balakrishnan, "A regularity result for the singular values of a transfer
+//         matrix and a quadratically convergent algorithm for computing its L-infinity norm",
+//         Systems & Control Letters 15 (1990) 1-7,
+// (equation and theorem numbers of [BS]/[BB] were not checked against the papers, so the
+// formulas are written out in full here) built on the characterisation: for gamma > sigma_max(D),
+// gamma is a singular value of G(jw) if and only if jw is an eigenvalue of the Hamiltonian
+//
+//     H(gamma) = [ A - B R^{-1} D^T C        -gamma B R^{-1} B^T        ]
+//                [ gamma C^T S^{-1} C        -A^T + C^T D R^{-1} B^T    ],
+//
+//     R = D^T D - gamma^2 I_nu,   S = D D^T - gamma^2 I_ny   (both negative definite).
+//
+// The purely imaginary eigenvalues j w_1 < ... < j w_k (w > 0) of H(gamma) therefore split the
+// frequency axis into intervals on each of which sigma_max(G(jw)) - gamma has one sign.
+//
+// Algorithm ([BS] with the midpoint rule of [BB]):
+//   1. gamma_lb = max(sigma_max(D), sigma_max(G(0)), sigma_max(G(j w_p))) over the test
+//      frequencies w_p = |p| sqrt(max(1/4, 1 - 2 (Re p / |p|)^2)) of the poles p ([BS]),
+//      then a local maximisation of sigma_max(G(jw)) (Brent) around the best test frequency.
+//   2. gamma = (1 + 2 tol) gamma_lb ([BS]).
+//   3. The eigenvalues (no eigenvectors) of the balanced H(gamma); keep those with Im > 0 and
+//      |Re| <= 1e-6 |lambda| + 100 eps |H|_1 as candidates w_i (a generous test: a spurious
+//      candidate only costs one evaluation, a missed one could lose an interval).
+//   4. sigma_max(G(jm)) at the midpoints m of consecutive candidates (and of 0 and w_1)
+//      ([BB]). Every value is verified by evaluation, never inferred from eigenvalues.
+//      If none exceeds gamma_lb the iteration stops; otherwise gamma_lb <- the best value,
+//      refined by Brent's method inside its interval, and go to 2.
+// On return gamma_lb <= ||G||_inf <= (1 + 2 tol) gamma_lb, with gamma_lb = sigma_max(G(j w_peak))
+// attained at the returned frequency; the local refinement usually makes the norm exact to
+// rounding (about 1e-14 relative away from resonances of damping < 1e-4).
+//
+// Preconditions: sys.Validate() is empty (std::invalid_argument otherwise);
+// 0 <= relative_tolerance < 1 and max_iterations >= 1 (std::invalid_argument otherwise).
+// Stability: A is declared not asymptotically stable (norm = +inf) when some eigenvalue has
+// Re >= -1000 eps max|lambda(A)|, i.e. a pole on the axis within rounding counts as marginal,
+// as in SLICOT AB13DD. The state-space A is tested even where B or C hide an unstable mode.
+// Balancing: the state is scaled by an exact power-of-two similarity (see frequency_response.h)
+// and H(gamma) is balanced the same way before its eigenvalues are computed.
+
+#include "synth/lti/state_space.h"
+
+namespace ftc::lti {
+
+struct HinfNormOptions {
+  // tol above: the returned norm is within a factor (1 + 2 tol) of the supremum.
+  double relative_tolerance = 1e-10;
+  // Cap on Hamiltonian eigenvalue computations; on reaching it, converged is false and norm is
+  // the best lower bound found.
+  int max_iterations = 100;
+};
+
+struct HinfNormResult {
+  // ||G||_inf; +infinity when A is not asymptotically stable.
+  double norm;
+  // rad/s where sigma_max(G(j peak_frequency)) = norm: 0 for a DC peak (and for a static gain),
+  // +infinity when the supremum is only approached as w -> infinity (the D term), NaN when the
+  // system is unstable.
+  double peak_frequency;
+  // All eigenvalues of A with Re < -1000 eps max|lambda| (see above).
+  bool stable;
+  // Hamiltonian eigenvalue computations used (0 for a static gain or an unstable system).
+  int iterations;
+  // False only when max_iterations was reached before the stopping test held.
+  bool converged = true;
+};
+
+HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options = {});
+
+}  // namespace ftc::lti
