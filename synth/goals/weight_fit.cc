@@ -97,12 +97,10 @@ Knots MakeKnots(const GainProfile& p) {
 }
 
 double KnotsLogGainAt(const Knots& k, double u) {
-  const std::size_t m = k.u.size();
   if (u <= k.u.front()) return k.lg.front();
   if (u >= k.u.back()) return k.lg.back() + k.LastSlope() * (u - k.u.back());
   const auto it = std::upper_bound(k.u.begin(), k.u.end(), u);
   const std::size_t i = static_cast<std::size_t>(it - k.u.begin());  // k.u[i-1] <= u < k.u[i]
-  (void)m;
   const double t = (u - k.u[i - 1]) / (k.u[i] - k.u[i - 1]);
   return k.lg[i - 1] + t * (k.lg[i] - k.lg[i - 1]);
 }
