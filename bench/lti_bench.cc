@@ -95,6 +95,19 @@ void BM_HinfNorm(benchmark::State& state) {
 }
 BENCHMARK(BM_HinfNorm)->DenseRange(0, 5)->Unit(benchmark::kMicrosecond);
 
+// The same with the unstructured 2n x 2n Hamiltonian eigenvalue path, for comparison.
+void BM_HinfNormDenseHamiltonian(benchmark::State& state) {
+  const StateSpace& sys = BenchSystem(static_cast<int>(state.range(0)));
+  state.SetLabel(BenchName(static_cast<int>(state.range(0))));
+  ftc::lti::HinfNormResult r{};
+  for (auto _ : state) {
+    r = HinfNorm(sys, {.square_reduced = false});
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["iters_ham"] = r.iterations;
+}
+BENCHMARK(BM_HinfNormDenseHamiltonian)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+
 void BM_FrequencyResponsePoint(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const StateSpace sys = RandomStable(n, 2, 2, 3000u + n, false);

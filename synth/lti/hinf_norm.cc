@@ -157,14 +157,20 @@ Point LocalMaximum(Gain& f, Point x0, double h) {
   return m;  // no bracket within the step cap (a gain still rising at huge w): best seen
 }
 
-// H(gamma) of the header, for the realisation (A, B, C, D).
-void BuildHamiltonian(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,
-                      const Eigen::MatrixXd& D, double gamma, Eigen::MatrixXd& H) {
-  const Eigen::Index n = A.rows();
+// The blocks of H(gamma) = [F G; Q -F^T] of the header, for the realisation (A, B, C, D):
+//   F = A - B R^{-1} D^T C,  G = -gamma B R^{-1} B^T,  Q = gamma C^T S^{-1} C  (G, Q symmetric).
+// Also returned: the factors G = Gl Gr (Gl = gamma B, Gr = (-R)^{-1} B^T) and
+// Q = Ql Qr (Ql = C^T, Qr = -gamma (-S)^{-1} C), of rank nu and ny.
+struct LowRank {
+  Eigen::MatrixXd gl, gr, ql, qr;
+};
+
+void HamiltonianBlocks(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,
+                       const Eigen::MatrixXd& D, double gamma, Eigen::MatrixXd& F,
+                       Eigen::MatrixXd& G, Eigen::MatrixXd& Q, LowRank& lr_out) {
   const Eigen::Index m = B.cols();
   const Eigen::Index p = C.rows();
   const double g2 = gamma * gamma;
-  H.resize(2 * n, 2 * n);
   // -R = gamma^2 I - D^T D and -S = gamma^2 I - D D^T are positive definite for gamma > sigma(D).
   Eigen::MatrixXd minus_r = g2 * Eigen::MatrixXd::Identity(m, m);
   minus_r.noalias() -= D.transpose() * D;
@@ -172,16 +178,110 @@ void BuildHamiltonian(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const 
   minus_s.noalias() -= D * D.transpose();
   const Eigen::LDLT<Eigen::MatrixXd> lr(minus_r);
   const Eigen::LDLT<Eigen::MatrixXd> ls(minus_s);
-  // W = (-R)^{-1} [D^T C, B^T] so that -R^{-1} D^T C = W_1 and -R^{-1} B^T = W_2.
   const Eigen::MatrixXd rinv_dtc = lr.solve(D.transpose() * C);  // (-R)^{-1} D^T C
   const Eigen::MatrixXd rinv_bt = lr.solve(B.transpose());       // (-R)^{-1} B^T
   const Eigen::MatrixXd sinv_c = ls.solve(C);                     // (-S)^{-1} C
-  auto h11 = H.topLeftCorner(n, n);
-  h11 = A;
-  h11.noalias() += B * rinv_dtc;                                  // H11 = A - B R^{-1} D^T C
-  H.topRightCorner(n, n).noalias() = gamma * (B * rinv_bt);       // H12 = -gamma B R^{-1} B^T
-  H.bottomLeftCorner(n, n).noalias() = -gamma * (C.transpose() * sinv_c);  // H21 = gamma C^T S^{-1} C
-  H.bottomRightCorner(n, n) = -H.topLeftCorner(n, n).transpose();  // H22 = -A^T + C^T D R^{-1} B^T
+  F = A;
+  F.noalias() += B * rinv_dtc;                       // F = A - B R^{-1} D^T C
+  G.noalias() = gamma * (B * rinv_bt);               // G = -gamma B R^{-1} B^T
+  Q.noalias() = -gamma * (C.transpose() * sinv_c);   // Q = gamma C^T S^{-1} C
+  lr_out.gl = gamma * B;
+  lr_out.gr = rinv_bt;
+  lr_out.ql = C.transpose();
+  lr_out.qr = -gamma * sinv_c;
+}
+
+// Unstructured path: the eigenvalues of the balanced 2n x 2n H by the real QR algorithm.
+void HamiltonianEigenvaluesDense(const Eigen::MatrixXd& F, const Eigen::MatrixXd& G,
+                                 const Eigen::MatrixXd& Q, Eigen::MatrixXd& H,
+                                 Eigen::RealSchur<Eigen::MatrixXd>& schur,
+                                 std::vector<std::complex<double>>& eig, double& norm1) {
+  const Eigen::Index n = F.rows();
+  H.resize(2 * n, 2 * n);
+  H << F, G, Q, -F.transpose();
+  BalanceDiagonal(H);  // exact similarity: same eigenvalues, better conditioned QR
+  norm1 = H.cwiseAbs().colwise().sum().maxCoeff();
+  schur.compute(H, /*computeU=*/false);
+  if (schur.info() != Eigen::Success) {
+    throw std::runtime_error("HinfNorm: the QR algorithm for the Hamiltonian did not converge");
+  }
+  SchurEigenvalues(schur.matrixT(), eig);
+}
+
+// Van Loan's square-reduced method (C. Van Loan, "A symplectic method for approximating all the
+// eigenvalues of a Hamiltonian matrix", Linear Algebra Appl. 61 (1984) 233-251):
+//   M = H^2 = [X Y; Z X^T],  X = F^2 + G Q,  Y = F G - (F G)^T,  Z = Q F - (Q F)^T
+// is skew-Hamiltonian; an orthogonal symplectic U (reflectors diag(P, P) and rotations in the
+// planes (k, n + k)) gives U^T M U = [X~ Y~; 0 X~^T] with X~ upper Hessenberg (the PVL form), so
+// the eigenvalues mu of X~ are those of H^2 and lambda(H) = +-sqrt(mu). The QR algorithm then
+// runs on n x n instead of 2n x 2n. Eigenvalues of small modulus lose accuracy (error
+// ~ eps |H|^2 / |lambda|), which is harmless here: candidates are verified by evaluation.
+void SquaredHamiltonianEigenvalues(const Eigen::MatrixXd& F, const LowRank& lr, Eigen::MatrixXd& M,
+                                   Eigen::RealSchur<Eigen::MatrixXd>& schur,
+                                   std::vector<std::complex<double>>& mu, double& norm1) {
+  const Eigen::Index n = F.rows();
+  M.resize(2 * n, 2 * n);
+  auto X = M.topLeftCorner(n, n);
+  // Products through the rank-nu and rank-ny factors: O(n^2 (nu + ny)) besides F^2.
+  const Eigen::MatrixXd glk = lr.gl * (lr.gr * lr.ql);  // n x ny: Gl (Gr Ql)
+  X.noalias() = F * F;
+  X.noalias() += glk * lr.qr;                         // X = F^2 + G Q
+  const Eigen::MatrixXd fgl = F * lr.gl;
+  M.topRightCorner(n, n).noalias() = fgl * lr.gr;     // F G = (F Gl) Gr
+  const Eigen::MatrixXd qrf = lr.qr * F;
+  M.bottomLeftCorner(n, n).noalias() = lr.ql * qrf;   // Q F = Ql (Qr F)
+  const Eigen::MatrixXd fg = M.topRightCorner(n, n);
+  const Eigen::MatrixXd qf = M.bottomLeftCorner(n, n);
+  M.topRightCorner(n, n) -= fg.transpose();           // Y = F G - G F^T
+  M.bottomLeftCorner(n, n) -= qf.transpose();         // Z = Q F - F^T Q
+  M.bottomRightCorner(n, n) = M.topLeftCorner(n, n).transpose();  // X^T
+  norm1 = M.cwiseAbs().colwise().sum().maxCoeff();
+  Eigen::VectorXd ess(n);
+  Eigen::VectorXd work(2 * n);
+  auto reflect = [&](Eigen::Index r0, Eigen::Index len, Eigen::Index col, Eigen::Index row_src) {
+    // Reflector P annihilating M(row_src + 1 .. row_src + len - 1, col); applied as
+    // diag(P, P) on rows/columns r0 .. r0 + len - 1 and n + r0 .. n + r0 + len - 1.
+    double tau = 0.0, beta = 0.0;
+    auto e = ess.head(len - 1);
+    M.col(col).segment(row_src, len).makeHouseholder(e, tau, beta);
+    // Left: columns < col of these rows are already (rounding-level) zero and never read again.
+    for (const Eigen::Index r : {r0, n + r0}) {
+      M.block(r, col, len, 2 * n - col).applyHouseholderOnTheLeft(e, tau, work.data());
+    }
+    for (const Eigen::Index r : {r0, n + r0}) {
+      M.middleCols(r, len).applyHouseholderOnTheRight(e, tau, work.data());
+    }
+  };
+  for (Eigen::Index j = 0; j + 1 < n; ++j) {
+    const Eigen::Index len = n - j - 1;  // rows j+1 .. n-1 of a block
+    if (len > 1) reflect(j + 1, len, j, n + j + 1);  // Z(j+2:n, j) = 0
+    // Rotation in the plane (j+1, n+j+1): Z(j+1, j) = 0 using X(j+1, j).
+    const Eigen::Index r1 = j + 1, r2 = n + j + 1;
+    const double a = M(r1, j), b = M(r2, j);
+    if (b != 0.0) {
+      const double r = std::hypot(a, b);
+      const double c = a / r, s = b / r;
+      for (Eigen::Index k = 0; k < 2 * n; ++k) {  // rows: [r1; r2] <- [c s; -s c] [r1; r2]
+        const double t1 = M(r1, k), t2 = M(r2, k);
+        M(r1, k) = c * t1 + s * t2;
+        M(r2, k) = -s * t1 + c * t2;
+      }
+      for (Eigen::Index k = 0; k < 2 * n; ++k) {  // columns: [c1 c2] <- [c1 c2] [c -s; s c]
+        const double t1 = M(k, r1), t2 = M(k, r2);
+        M(k, r1) = c * t1 + s * t2;
+        M(k, r2) = -s * t1 + c * t2;
+      }
+    }
+    if (len > 1) reflect(j + 1, len, j, j + 1);  // X(j+2:n, j) = 0
+  }
+  Eigen::MatrixXd xh = M.topLeftCorner(n, n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j + 2; i < n; ++i) xh(i, j) = 0.0;  // rounding-level entries
+  schur.computeFromHessenberg(xh, Eigen::MatrixXd(), /*computeU=*/false);
+  if (schur.info() != Eigen::Success) {
+    throw std::runtime_error("HinfNorm: the QR algorithm for the squared Hamiltonian did not converge");
+  }
+  SchurEigenvalues(schur.matrixT(), mu);
 }
 
 }  // namespace
@@ -245,8 +345,9 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
   if (best.w > 0.0 && std::isfinite(best.w)) best = LocalMaximum(gain, best, best_h);
 
   // Steps 2-4: Hamiltonian level-set iteration.
-  Eigen::MatrixXd ham;
-  Eigen::RealSchur<Eigen::MatrixXd> schur_h(2 * n);
+  Eigen::MatrixXd F, G, Q, work_matrix;
+  LowRank low_rank;
+  Eigen::RealSchur<Eigen::MatrixXd> schur_h(options.square_reduced ? n : 2 * n);
   std::vector<std::complex<double>> eig;
   eig.reserve(static_cast<std::size_t>(2 * n));
   std::vector<double> cand;
@@ -256,21 +357,36 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
   while (iterations < options.max_iterations) {
     ++iterations;
     const double gamma = (1.0 + 2.0 * tol) * best.f;  // gamma = (1 + 2 tol) gamma_lb
-    BuildHamiltonian(a, b, c, d, gamma, ham);
-    BalanceDiagonal(ham);  // exact similarity: same eigenvalues, better conditioned QR
-    const double ham_norm1 = ham.cwiseAbs().colwise().sum().maxCoeff();
-    schur_h.compute(ham, /*computeU=*/false);
-    if (schur_h.info() != Eigen::Success) {
-      throw std::runtime_error("HinfNorm: the QR algorithm for the Hamiltonian did not converge");
+    HamiltonianBlocks(a, b, c, d, gamma, F, G, Q, low_rank);
+    // Symplectic scaling diag(I, beta I): G <- beta G, Q <- Q / beta, |G| = |Q| (same eigenvalues).
+    const double gn = G.cwiseAbs().maxCoeff(), qn = Q.cwiseAbs().maxCoeff();
+    if (gn > 0.0 && qn > 0.0) {
+      const double beta = std::exp2(std::round(0.5 * std::log2(qn / gn)));  // exact power of 2
+      G *= beta;
+      Q /= beta;
+      low_rank.gl *= beta;
+      low_rank.qr /= beta;
     }
-    SchurEigenvalues(schur_h.matrixT(), eig);
     // Step 3: candidate imaginary eigenvalues j w, w > 0.
     cand.clear();
     cand.push_back(0.0);
-    for (const auto& l : eig) {
-      if (l.imag() <= 0.0) continue;
-      if (std::abs(l.real()) <= kImaginaryRelTol * std::abs(l) + 100.0 * kEps * ham_norm1) {
-        cand.push_back(l.imag());
+    double norm1 = 0.0;
+    if (options.square_reduced) {
+      // mu = lambda^2: lambda = j w <=> mu = -w^2 real negative. |Im mu| / |mu| = 2 |Re l| / |l|.
+      SquaredHamiltonianEigenvalues(F, low_rank, work_matrix, schur_h, eig, norm1);
+      for (const auto& mu : eig) {
+        if (mu.imag() < 0.0 || mu.real() >= 0.0) continue;
+        if (std::abs(mu.imag()) <= 2.0 * kImaginaryRelTol * std::abs(mu) + 100.0 * kEps * norm1) {
+          cand.push_back(std::sqrt(-mu.real()));
+        }
+      }
+    } else {
+      HamiltonianEigenvaluesDense(F, G, Q, work_matrix, schur_h, eig, norm1);
+      for (const auto& l : eig) {
+        if (l.imag() <= 0.0) continue;
+        if (std::abs(l.real()) <= kImaginaryRelTol * std::abs(l) + 100.0 * kEps * norm1) {
+          cand.push_back(l.imag());
+        }
       }
     }
     if (cand.size() == 1) {

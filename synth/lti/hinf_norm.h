@@ -28,7 +28,8 @@
 //      frequencies w_p = |p| sqrt(max(1/4, 1 - 2 (Re p / |p|)^2)) of the poles p ([BS]),
 //      then a local maximisation of sigma_max(G(jw)) (Brent) around the best test frequency.
 //   2. gamma = (1 + 2 tol) gamma_lb ([BS]).
-//   3. The eigenvalues (no eigenvectors) of the balanced H(gamma); keep those with Im > 0 and
+//   3. The eigenvalues (no eigenvectors) of H(gamma), by default through Van Loan's square-
+//      reduced method (see HinfNormOptions); keep those with Im > 0 and
 //      |Re| <= 1e-6 |lambda| + 100 eps |H|_1 as candidates w_i (a generous test: a spurious
 //      candidate only costs one evaluation, a missed one could lose an interval).
 //   4. sigma_max(G(jm)) at the midpoints m of consecutive candidates (and of 0 and w_1)
@@ -57,6 +58,10 @@ struct HinfNormOptions {
   // Cap on Hamiltonian eigenvalue computations; on reaching it, converged is false and norm is
   // the best lower bound found.
   int max_iterations = 100;
+  // Step 3 by Van Loan's square-reduced method (eigenvalues of H^2 from an n x n Hessenberg
+  // matrix, about 2.5x fewer flops) when true; by the QR algorithm on the balanced 2n x 2n H
+  // when false. Both give the same norm: candidates are verified by evaluation either way.
+  bool square_reduced = true;
 };
 
 struct HinfNormResult {

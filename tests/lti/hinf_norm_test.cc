@@ -77,11 +77,13 @@ TEST(HinfNorm, PoleVeryNearTheAxis) {
   // zeta = 1e-7: the peak 1 / (2 zeta sqrt(1 - zeta^2)) = 5e6 (analytic, w0 = 1).
   const double zeta = 1e-7;
   const double peak = 1.0 / (2 * zeta * std::sqrt(1 - zeta * zeta));
-  const HinfNormResult r = HinfNorm(SecondOrder(zeta, 1.0));
+  for (const bool square_reduced : {true, false}) {
+  const HinfNormResult r = HinfNorm(SecondOrder(zeta, 1.0), {.square_reduced = square_reduced});
   EXPECT_TRUE(r.stable);
   // sigma_max itself is evaluated with condition ~ 1 / zeta = 1e7 at the resonance, so the
   // agreement is limited to ~1e7 eps ~ 1e-9 by the evaluation, not by the iteration.
-  EXPECT_NEAR(r.norm, peak, 1e-8 * peak);
+  EXPECT_NEAR(r.norm, peak, 1e-8 * peak) << "square_reduced " << square_reduced;
+  }
 }
 
 TEST(HinfNorm, StaticGainIsSigmaMaxOfD) {
@@ -208,6 +210,9 @@ TEST(HinfNorm, RandomSystemsBoundTheGridAndAttainThePeak) {
                                ? MaxSingularValue(Eigen::MatrixXcd(sys.D.cast<std::complex<double>>()))
                                : fr.MaxSingularValue(r.peak_frequency);
     EXPECT_NEAR(at_peak, r.norm, kNormRel * r.norm) << "seed " << seed;
+    // The unstructured 2n x 2n eigenvalue path gives the same norm.
+    const HinfNormResult rd = HinfNorm(sys, {.square_reduced = false});
+    EXPECT_NEAR(rd.norm, r.norm, kNormRel * r.norm) << "seed " << seed;
   }
 }
 
