@@ -25,6 +25,8 @@ constexpr double kImaginaryRelTol = 1e-6;
 // errs by about (kBrentRelTol / zeta)^2 relative, 1e-14 at zeta = 1e-4.
 constexpr double kBrentRelTol = 1e-11;
 constexpr int kBrentMaxIter = 100;
+// Largest relative error in a candidate frequency accepted from the squared Hamiltonian.
+constexpr double kSquaredRelError = 1e-9;
 constexpr int kBracketMaxSteps = 60;
 constexpr double kGolden = 0.3819660112501051;  // (3 - sqrt(5)) / 2
 constexpr double kPhi = 1.618033988749895;
@@ -317,9 +319,10 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
   std::vector<std::complex<double>> poles;
   poles.reserve(static_cast<std::size_t>(2 * n));
   SchurEigenvalues(schur_a.matrixT(), poles);
-  double max_abs = 0.0, max_re = -kInf;
+  double max_abs = 0.0, min_abs = kInf, max_re = -kInf;
   for (const auto& p : poles) {
     max_abs = std::max(max_abs, std::abs(p));
+    min_abs = std::min(min_abs, std::abs(p));
     max_re = std::max(max_re, p.real());
   }
   if (max_re >= -1000.0 * kEps * max_abs) return {kInf, kNaN, false, 0, true};
@@ -347,7 +350,7 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
   // Steps 2-4: Hamiltonian level-set iteration.
   Eigen::MatrixXd F, G, Q, work_matrix;
   LowRank low_rank;
-  Eigen::RealSchur<Eigen::MatrixXd> schur_h(options.square_reduced ? n : 2 * n);
+  Eigen::RealSchur<Eigen::MatrixXd> schur_h(2 * n);
   std::vector<std::complex<double>> eig;
   eig.reserve(static_cast<std::size_t>(2 * n));
   std::vector<double> cand;
@@ -371,7 +374,14 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
     cand.clear();
     cand.push_back(0.0);
     double norm1 = 0.0;
-    if (options.square_reduced) {
+    // Squaring costs accuracy for |lambda| << |H|: w is then found to about eps (|H| / w)^2
+    // relative. Use it only while that stays below kSquaredRelError at the smallest pole
+    // modulus (the low end of the frequencies where sigma_max has structure).
+    const double h_size = std::max({F.cwiseAbs().colwise().sum().maxCoeff(),
+                                    G.cwiseAbs().colwise().sum().maxCoeff(),
+                                    Q.cwiseAbs().colwise().sum().maxCoeff()});
+    const double ratio = h_size / min_abs;
+    if (options.square_reduced && kEps * ratio * ratio <= kSquaredRelError) {
       // mu = lambda^2: lambda = j w <=> mu = -w^2 real negative. |Im mu| / |mu| = 2 |Re l| / |l|.
       SquaredHamiltonianEigenvalues(F, low_rank, work_matrix, schur_h, eig, norm1);
       for (const auto& mu : eig) {

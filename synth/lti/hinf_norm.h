@@ -61,6 +61,8 @@ struct HinfNormOptions {
   // Step 3 by Van Loan's square-reduced method (eigenvalues of H^2 from an n x n Hessenberg
   // matrix, about 2.5x fewer flops) when true; by the QR algorithm on the balanced 2n x 2n H
   // when false. Both give the same norm: candidates are verified by evaluation either way.
+  // Squaring finds a frequency w only to about eps (|H| / w)^2 relative, so the dense path is
+  // used anyway when eps (|H|_1 / min|lambda(A)|)^2 > 1e-9 (stiff systems).
   bool square_reduced = true;
 };
 

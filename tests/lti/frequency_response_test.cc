@@ -102,9 +102,9 @@ TEST(FrequencyResponse, BadlyScaledSystemStillAccurate) {
   const FrequencyResponse fr(scaled);
   for (double w : {0.0, 0.5, 5.0}) {
     const Eigen::MatrixXcd ref = DenseResponse(base, cd(0.0, w));
-    // Similarity by 1e12-conditioned T costs accuracy in forming `scaled` itself; 1e-10 is
-    // then the precision of the input, not of the solver.
-    EXPECT_LE((fr.AtFrequency(w) - ref).norm(), 1e-10 * ref.norm()) << "w = " << w;
+    // Rounding `scaled` perturbs each entry by eps relative, which the diagonal similarity
+    // maps back to an entrywise eps perturbation of `base`: the same tolerance applies.
+    EXPECT_LE((fr.AtFrequency(w) - ref).norm(), kTightRel * ref.norm()) << "w = " << w;
   }
 }
 

@@ -216,6 +216,47 @@ TEST(HinfNorm, RandomSystemsBoundTheGridAndAttainThePeak) {
   }
 }
 
+TEST(HinfNorm, StiffSystemWithSlowResonance) {
+  // x1'' + 2 zeta w0 x1' + w0^2 x1 = u, then the lag x3 = p / (s + p) x1, y = x3, with w0 = 0.01,
+  // zeta = 0.05, p = 1e3. |H| / w0 ~ 2e5, so squaring the Hamiltonian would find w0 only to
+  // ~eps 4e10 ~ 1e-5: the automatic switch to the dense path must keep the norm exact.
+  // Reference (analytic): the second-order peak 1 / (2 zeta sqrt(1 - zeta^2) w0^2) at
+  // w_pk = w0 sqrt(1 - 2 zeta^2) times the lag gain p / sqrt(w_pk^2 + p^2) there; the lag shifts
+  // the peak frequency by O(1e-10), which changes the value only at second order (~1e-20).
+  // (With p = 1e5 and zeta = 1e-3 the evaluation of G itself is ill-conditioned: the orthogonal
+  // Hessenberg reduction mixes the fast row into the resonant block, and sigma_max comes out
+  // ~1e-7 relative high; AB13DD's Hessenberg-based evaluation has the same structure.)
+  const double w0 = 0.01, zeta = 0.05, p = 1e3;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3, 3);
+  A(0, 1) = 1;
+  A(1, 0) = -w0 * w0;
+  A(1, 1) = -2 * zeta * w0;
+  A(2, 0) = p;  // x3' = -p x3 + p x1
+  A(2, 2) = -p;
+  const StateSpace sys = Siso(A, Eigen::Vector3d(0, 1, 0), Eigen::RowVector3d(0, 0, 1), 0.0);
+  const double wpk = w0 * std::sqrt(1 - 2 * zeta * zeta);
+  const double peak =
+      1.0 / (2 * zeta * std::sqrt(1 - zeta * zeta) * w0 * w0) * p / std::sqrt(wpk * wpk + p * p);
+  for (const bool square_reduced : {true, false}) {
+    const HinfNormResult r = HinfNorm(sys, {.square_reduced = square_reduced});
+    EXPECT_NEAR(r.norm, peak, kNormRel * peak) << "square_reduced " << square_reduced;
+    EXPECT_NEAR(r.peak_frequency, wpk, kFreqRel * wpk);
+  }
+}
+
+TEST(HinfNorm, IterationCapReportsNotConverged) {
+  // With one Hamiltonian allowed the result is still an attained lower bound, and converged
+  // says whether the uncapped run needed more than one.
+  const StateSpace sys = RandomStable(12, 2, 2, 11, false);
+  const HinfNormResult full = HinfNorm(sys);
+  const HinfNormResult capped = HinfNorm(sys, {.relative_tolerance = 1e-10, .max_iterations = 1});
+  EXPECT_LE(capped.norm, full.norm * (1 + kRoundoffRel));
+  EXPECT_EQ(capped.iterations, 1);
+  EXPECT_EQ(capped.converged, full.iterations <= 1);
+  const FrequencyResponse fr(sys);
+  EXPECT_NEAR(fr.MaxSingularValue(capped.peak_frequency), capped.norm, kRoundoffRel * capped.norm);
+}
+
 TEST(HinfNorm, InvariantUnderSimilarityAndScaling) {
   const StateSpace sys = RandomStable(8, 2, 3, 42, true);
   const HinfNormResult r = HinfNorm(sys);
