@@ -189,7 +189,9 @@ endfunction
 ## condeig alone is meaningless for the semisimple repeated eigenvalues).
 function e = pole_error_estimate (A, V)
   [~, lam, c] = condeig (A);
-  c = min (c(:), cond (V));
+  if (! isempty (V))
+    c = min (c(:), cond (V));
+  endif
   p = diag (lam);
   e = max (eps * norm (A, "fro") * c ./ max (abs (p), realmin));
 endfunction
@@ -354,9 +356,14 @@ for ci = 1:rows (cats)
         endif
         p = [sp; random_poles(n - numel (sp), o)];
       case "siso_loop"
+        ## a slow real pole (0.01 .. 0.05 rad/s, "almost an integrator") keeps |L| > 1 at low
+        ## frequency so that a gain crossover exists; the rest 0.5 .. 20 rad/s
+        ## Most of them (10 of 14) in series with two real lags (see below), so that the
+        ## relative degree is >= 3 and the phase crosses -180 deg.
         n = irand (2, 8);
-        o.wmin = 0.2; o.wmax = 20; o.zmin = 0.2; o.zmax = 0.9; o.pcomplex = 0.4;
-        p = random_poles (n, o);
+        if (k >= 4) n = max (n, 4) - 2; endif
+        o.wmin = 0.5; o.wmax = 20; o.zmin = 0.2; o.zmax = 0.9; o.pcomplex = 0.4;
+        p = [-10 ^ uni(-2, -1.3); random_poles(n - 1, o)];
         hasD = false;
     endswitch
     p = p(:);
@@ -365,6 +372,16 @@ for ci = 1:rows (cats)
     B = nrand (n, nu);
     C = nrand (ny, n);
     D = hasD * nrand (ny, nu);
+    if (strcmp (cat, "siso_loop") && k >= 4)
+      ## series with a / (s + a) and b / (s + b), b = (1.5 .. 3) a, a = 1 .. 10 rad/s
+      a = 10 ^ uni (0, 1); b = a * uni (1.5, 3);
+      A = [A, zeros(n, 2); a * C, -a, 0; zeros(1, n), b, -b];
+      B = [B; 0; 0];
+      C = [zeros(1, n), 0, 1];
+      p = [p; -a; -b];
+      n += 2;
+      V = [];                  # eigenvector basis unknown: condeig alone bounds the error
+    endif
 
     ## margins: scale the loop so that it has one phase crossover with a gain margin in
     ## (1.5, 8), or (for a few) no phase crossover at all; accept only if closed loop stable
