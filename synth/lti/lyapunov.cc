@@ -50,7 +50,7 @@ Eigen::MatrixXd SolveContinuousLyapunov(const Eigen::MatrixXd& A, const Eigen::M
         "unique");
   }
 
-  // Step 1 (Bartels-Stewart sec. 2): real Schur form A = U T U^T, T quasi-upper-triangular,
+  // Step 1 (Bartels-Stewart): real Schur form A = U T U^T, T quasi-upper-triangular,
   // U orthogonal.
   Eigen::RealSchur<Eigen::MatrixXd> schur(A, /*computeU=*/true);
   if (schur.info() != Eigen::Success) {

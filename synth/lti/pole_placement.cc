@@ -10,16 +10,17 @@
 
 #include "synth/lti/poles.h"
 
-// Notation follows KNV (Kautsky, Nichols & Van Dooren 1985):
-//   B = [U0 U1] [Z; 0]                                     (KNV eq. 2.2)
+// Notation follows KNV (Kautsky, Nichols & Van Dooren 1985, section 2 and Theorem 1; equation
+// numbers are not quoted because we could not check them against the paper):
+//   B = [U0 U1] [Z; 0]                                     (QR of B)
 // with U0 (n x r) an orthonormal basis of range(B) and U1 (n x (n-r)) of its complement.
 // We take this factorisation from the SVD of B (B = U S V^T, U0 = U(:, 1:r), Z = S_r V_r^T)
 // rather than from a QR, so that the rank r is decided on singular values; only [U0 U1]
 // orthogonal and Z of full row rank are used.
 // Theorem 1 of KNV: K exists with (A - B K) x_j = lambda_j x_j, X = [x_1 .. x_n] nonsingular,
-// iff x_j is in S_j = null(U1^T (A - lambda_j I))                    (KNV eq. 2.5 / 2.6)
-// and then                K = Z^+ U0^T (A - X Lambda X^{-1}).          (KNV eq. 2.4)
-// Method 0 (KNV sec. 5.1) chooses each x_j in turn, for the others fixed, to maximise the
+// iff x_j is in S_j = null(U1^T (A - lambda_j I))           (U1^T (A X - X Lambda) = 0)
+// and then                K = Z^+ U0^T (A - X Lambda X^{-1}).  (Z^{-1} when r = m)
+// Method 0 (KNV's first iterative method) chooses each x_j in turn, for the others fixed, to maximise the
 // angle between x_j and span{x_i, i != j}, which is maximising |det X| over unit x_j.
 
 namespace ftc::lti {
@@ -204,7 +205,7 @@ PolePlacementResult PlacePoles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
 
   std::vector<Slot> slots = MakeSlots(poles);
 
-  // KNV eq. 2.2 via the SVD of B: B = [U0 U1] [Z; 0], Z = S_r V_r^T.
+  // The factorisation of B via its SVD: B = [U0 U1] [Z; 0], Z = S_r V_r^T.
   Eigen::JacobiSVD<Eigen::MatrixXd> svdB(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::VectorXd& sB = svdB.singularValues();
   Eigen::Index r = 0;
@@ -230,7 +231,7 @@ PolePlacementResult PlacePoles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
   const Eigen::MatrixXd U0 = svdB.matrixU().leftCols(r);
   const Eigen::MatrixXd U1 = svdB.matrixU().rightCols(n - r);
 
-  // S_j = null(U1^T (A - lambda_j I)) (KNV eq. 2.6): the trailing r columns of the unitary
+  // S_j = null(U1^T (A - lambda_j I)) : the trailing r columns of the unitary
   // factor of a full QR of its conjugate transpose (A - lambda_j I)^H U1, which has full
   // column rank n - r because (A, B) is controllable.
   for (Slot& s : slots) {
@@ -268,7 +269,7 @@ PolePlacementResult PlacePoles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
     for (const Slot& s : slots) {
       if (!s.pair) {
         // Real pole: y = unit normal to span{x_i, i != j}; x_j <- S_j S_j^T y / ||.||
-        // (KNV sec. 5.1). This maximises |y^T x_j| = |det X| / |det R_others|.
+        // (KNV method 0). This maximises |y^T x_j| = |det X| / |det R_others|.
         const Eigen::VectorXd y = ComplementOfOthers(Xr, s.col, 1).col(0);
         const Eigen::MatrixXd Sr = s.S.real();
         const Eigen::VectorXd x = Sr * (Sr.transpose() * y);
@@ -344,7 +345,7 @@ PolePlacementResult PlacePoles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
   const Eigen::MatrixXd XL = Xr * Lr;
   const Eigen::MatrixXd Acl =
       Eigen::PartialPivLU<Eigen::MatrixXd>(Xr.transpose()).solve(XL.transpose()).transpose();
-  // K = Z^+ U0^T (A - A_cl) with Z^+ = V_r S_r^{-1} (KNV eq. 2.4).
+  // K = Z^+ U0^T (A - A_cl) with Z^+ = V_r S_r^{-1} (KNV Theorem 1).
   const Eigen::MatrixXd F = U0.transpose() * (A - Acl);
   result.K = svdB.matrixV().leftCols(r) * (sB.head(r).cwiseInverse().asDiagonal() * F);
 

@@ -47,7 +47,7 @@ inline constexpr double kPoleTol = 1e-12;
 inline constexpr double kControllabilityTol = 1e-10;
 
 struct PolePlacementOptions {
-  // Method 0 converges linearly and sometimes slowly (KNV sec. 5.1); on random n = 20, m = 3
+  // Method 0 converges linearly and sometimes slowly (as KNV note); on random n = 20, m = 3
   // problems 40-200 sweeps reach convergence_tol = 1e-6. A sweep costs O(n^4) flops.
   int max_sweeps = 200;
   double convergence_tol = 1e-6;
