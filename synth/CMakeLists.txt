@@ -1,9 +1,22 @@
 # synth/: the synthesis side. Layers, bottom to top (no arrow runs back up):
 #   lti/  state space, interconnection, frequency response, exact norms, Lyapunov,
 #         pole placement, step response, margins
-#   io/   user-input errors with file and line, YAML/JSON loaders, JSON writer
-#   cli/  the ftcsynth command: argument parsing only, calls the libraries
+#   io/          user-input errors with file and line, YAML/JSON reading, JSON writer
+#   goals/       tuning goals: weights, goal plants, weighted-gain and pole goals
+#   control/     controller structure: polynomial gain surfaces, gain schedules
+#   multicopter/ the paper's normalised loop models
+#   config/      loaders of requirements, design configurations and gains files
+#   tuner/       the structured multi-model tuner (general: knows no multicopter)
+#   design/      the multi-model design problem and its evaluation (Tables 2 and 3)
+#   report/      text and JSON reports
+#   cli/         the ftcsynth command: argument parsing only, calls the libraries
 add_subdirectory(lti)
 add_subdirectory(io)
 add_subdirectory(goals)
+add_subdirectory(control)
+add_subdirectory(multicopter)
+add_subdirectory(config)
+add_subdirectory(tuner)
+add_subdirectory(design)
+add_subdirectory(report)
 add_subdirectory(cli)

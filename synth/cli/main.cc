@@ -8,7 +8,9 @@
 #include <exception>
 #include <string>
 
+#include "synth/cli/evaluate_command.h"
 #include "synth/cli/lti_command.h"
+#include "synth/cli/synthesize_command.h"
 #include "synth/io/input_error.h"
 
 #ifndef FTC_VERSION
@@ -24,12 +26,33 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("ftcsynth ") + FTC_VERSION);
   app.require_subcommand(0, 1);
 
+  ftc::cli::SynthesizeOptions synth;
+  app.add_option("--config", synth.config_path,
+                 "Design configuration to synthesise, e.g. models/hexa.yaml");
+  app.add_flag("--quiet", synth.quiet, "No progress on stderr");
+  app.add_option("--starts", synth.random_starts, "Random starts per loop (default 3)");
+  app.add_option("--seed", synth.seed, "Seed of the random starts (default 1)");
+  app.add_option("--threads", synth.threads, "Threads (default: all cores)");
+  app.add_option("--solver", synth.solver, "Inner solver: slsqp (default) or ipopt");
+  app.add_option("--gains-out", synth.gains_out, "Write the tuned gains (YAML) there");
+  bool synth_json = false;
+  app.add_flag("--json", synth_json, "Print one JSON object instead of tables");
+
   std::string system_path;
   bool json = false;
   CLI::App* lti = app.add_subcommand("lti", "Analyse a linear system: poles, H-infinity norm, margins");
   lti->add_option("--system", system_path, "YAML or JSON file with A, B, C, D (lists of rows)")
       ->required();
   lti->add_flag("--json", json, "Print one JSON object instead of text");
+
+  std::string config_path, gains_path;
+  CLI::App* evaluate = app.add_subcommand(
+      "evaluate", "Score gains against a design configuration (the paper's Tables 2 and 3)");
+  evaluate->add_option("--config", config_path, "Design configuration, e.g. models/hexa.yaml")
+      ->required();
+  evaluate->add_option("--gains", gains_path, "Gains file, e.g. models/paper_gains.yaml")
+      ->required();
+  evaluate->add_flag("--json", json, "Print one JSON object instead of text");
 
   try {
     app.parse(argc, argv);
@@ -48,6 +71,16 @@ int main(int argc, char** argv) {
     if (lti->parsed()) {
       std::fputs(ftc::cli::RunLtiCommand(system_path, json).c_str(), stdout);
       return 0;
+    }
+    if (evaluate->parsed()) {
+      std::fputs(ftc::cli::RunEvaluateCommand(config_path, gains_path, json).c_str(), stdout);
+      return 0;
+    }
+    if (!synth.config_path.empty()) {
+      synth.json = synth_json;
+      const ftc::cli::SynthesizeOutcome r = ftc::cli::RunSynthesizeCommand(synth);
+      std::fputs(r.text.c_str(), stdout);
+      return r.feasible ? 0 : 1;
     }
     std::fputs(app.help().c_str(), stdout);
     return 0;

@@ -1,1 +1,2 @@
 ftc_add_test(goals_weight_fit_test SOURCES weight_fit_test.cc LIBS ftc::goals)
+ftc_add_test(goals_goal_test SOURCES goal_test.cc LIBS ftc::goals ftc::multicopter)

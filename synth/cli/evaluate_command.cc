@@ -1,0 +1,27 @@
+#include "synth/cli/evaluate_command.h"
+
+#include "synth/config/design_config.h"
+#include "synth/config/gains_file.h"
+#include "synth/design/evaluation.h"
+#include "synth/io/input_error.h"
+#include "synth/report/evaluation_report.h"
+
+namespace ftc::cli {
+
+std::string RunEvaluateCommand(const std::string& config_path, const std::string& gains_path,
+                               bool json) {
+  const config::DesignConfig config = config::LoadDesignConfig(config_path);
+  const io::Node gains_root = io::Node::LoadFile(gains_path);
+  const control::GainSchedule gains = config::ParseGains(gains_root);
+  for (const auto& loop : config.loops) {
+    if (gains.Find(loop.name) == nullptr) {
+      throw io::InputError(gains_path, gains_root["loops"].line(), "loops." + loop.name, "",
+                           "no gains for loop '" + loop.name + "' of " + config_path);
+    }
+  }
+  const design::Evaluation e = design::EvaluateDesign(config, gains);
+  if (json) return report::EvaluationJson(e).Dump(2) + "\n";
+  return report::FormatEvaluation(e);
+}
+
+}  // namespace ftc::cli

@@ -1,0 +1,170 @@
+#include "synth/config/design_config.h"
+
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+#include "synth/io/input_error.h"
+#include "synth/lti/pole_placement.h"
+
+namespace ftc::config {
+namespace {
+
+std::vector<double> GammaList(const io::Node& n, bool allow_one) {
+  std::vector<double> g;
+  if (n.IsMap()) {
+    n.ExpectOnlyKeys({"from", "to", "count"});
+    const double from = n["from"].AsDouble();
+    const double to = n["to"].AsDouble();
+    const io::Node count_node = n["count"];
+    const long count = count_node.AsInt();
+    if (count < 1 || count > 10000) count_node.Fail("count must be between 1 and 10000");
+    if (count > 1 && !(to > from)) n["to"].Fail("'to' must be greater than 'from'");
+    for (long k = 0; k < count; ++k) {
+      g.push_back(count == 1 ? from : from + (to - from) * static_cast<double>(k) /
+                                                 static_cast<double>(count - 1));
+    }
+    for (double v : g) {
+      if (!(v >= 0.0) || !(allow_one ? v <= 1.0 : v < 1.0)) {
+        n.Fail(std::string("every gamma must be in [0, ") + (allow_one ? "1]" : "1)"));
+      }
+    }
+    return g;
+  }
+  if (!n.IsSequence() || n.size() == 0) n.Fail("expected a list of gammas or {from, to, count}");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const io::Node e = n.At(i);
+    const double v = e.AsDouble();
+    if (!(v >= 0.0) || !(allow_one ? v <= 1.0 : v < 1.0)) {
+      e.Fail(std::string("gamma must be in [0, ") + (allow_one ? "1]" : "1)"));
+    }
+    if (!g.empty() && !(v > g.back())) e.Fail("gammas must be strictly increasing");
+    g.push_back(v);
+  }
+  return g;
+}
+
+std::complex<double> Pole(const io::Node& n) {
+  if (n.IsScalar()) return {n.AsDouble(), 0.0};
+  if (n.IsSequence() && n.size() == 2) return {n.At(0).AsDouble(), n.At(1).AsDouble()};
+  n.Fail("expected a real pole or [re, im]");
+}
+
+FixedCoefficient ParseFixed(const io::Node& f, const LoopConfig& loop, double gravity) {
+  f.ExpectOnlyKeys({"power", "gains", "entries", "nominal_poles"});
+  FixedCoefficient fc;
+  const io::Node power = f["power"];
+  const long p = power.AsInt();
+  if (p < 0 || p > loop.degree) {
+    power.Fail("power must be between 0 and the loop's degree " + std::to_string(loop.degree));
+  }
+  fc.power = static_cast<int>(p);
+  const int n = static_cast<int>(loop.gain_names.size());
+  const int kinds = f.Has("gains") + f.Has("entries") + f.Has("nominal_poles");
+  if (kinds != 1) f.Fail("give exactly one of 'gains', 'entries' and 'nominal_poles'");
+  if (const auto g = f.Optional("gains")) {
+    const std::vector<double> v = g->AsVector();
+    if (static_cast<int>(v.size()) != n) {
+      g->Fail("expected " + std::to_string(n) + " gains (" + loop.name + ": [Ks..., Ki])");
+    }
+    for (int i = 0; i < n; ++i) fc.entries[i] = v[static_cast<std::size_t>(i)];
+    fc.source = "gains";
+  } else if (const auto e = f.Optional("entries")) {
+    for (const std::string& key : e->Keys()) {
+      int index = -1;
+      for (int i = 0; i < n; ++i) {
+        if (loop.gain_names[static_cast<std::size_t>(i)] == key) index = i;
+      }
+      if (index < 0) (*e)[key].Fail("unknown gain name for loop " + loop.name);
+      fc.entries[index] = (*e)[key].AsDouble();
+    }
+    fc.source = "entries";
+  } else {
+    const io::Node poles_node = f["nominal_poles"];
+    if (fc.power != 0) poles_node.Fail("nominal_poles fixes K_0 only (power 0)");
+    if (!poles_node.IsSequence() || static_cast<int>(poles_node.size()) != n) {
+      poles_node.Fail("expected " + std::to_string(n) + " poles for loop " + loop.name);
+    }
+    Eigen::VectorXcd poles(n);
+    for (int i = 0; i < n; ++i) {
+      poles[i] = Pole(poles_node.At(static_cast<std::size_t>(i)));
+      if (!(poles[i].real() < 0.0)) {
+        poles_node.At(static_cast<std::size_t>(i)).Fail("nominal poles must be stable");
+      }
+    }
+    Eigen::RowVectorXd k;
+    try {
+      k = NominalGainsFromPoles(loop.kind, gravity, poles);
+    } catch (const std::invalid_argument& ex) {
+      poles_node.Fail(ex.what());
+    }
+    for (int i = 0; i < n; ++i) fc.entries[i] = k[i];
+    fc.source = "nominal poles";
+  }
+  return fc;
+}
+
+}  // namespace
+
+Eigen::RowVectorXd NominalGainsFromPoles(multicopter::LoopKind kind, double gravity,
+                                         const Eigen::VectorXcd& poles) {
+  const lti::StateSpace aug = multicopter::AugmentedLoopPlant(kind, gravity);
+  const lti::PolePlacementResult placed = lti::PlacePoles(aug.A, aug.B, poles);
+  // u = -K_aug [xs; e_I] = -K xs + K_i e_I  =>  K = K_aug(0..n-1), K_i = -K_aug(n).
+  Eigen::RowVectorXd k = placed.K.row(0);
+  k[k.size() - 1] = -k[k.size() - 1];
+  return k;
+}
+
+DesignConfig LoadDesignConfig(const std::string& path) {
+  const io::Node root = io::Node::LoadFile(path);
+  root.ExpectOnlyKeys({"name", "description", "requirements", "gravity", "command_filter_tau",
+                       "design_gammas", "table_gammas", "loops"});
+  DesignConfig c;
+  c.file = path;
+  c.name = root["name"].AsString();
+  const io::Node req = root["requirements"];
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  c.requirements_path = (base / req.AsString()).lexically_normal().string();
+  if (!std::filesystem::exists(c.requirements_path)) req.Fail("requirements file not found");
+  c.requirements = LoadRequirements(c.requirements_path);
+  if (const auto g = root.Optional("gravity")) c.gravity = g->AsPositiveDouble();
+  if (const auto t = root.Optional("command_filter_tau")) c.command_filter_tau = t->AsNonNegativeDouble();
+  c.design_gammas = GammaList(root["design_gammas"], false);
+  c.table_gammas = {0.0, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1.0};
+  if (const auto t = root.Optional("table_gammas")) c.table_gammas = GammaList(*t, true);
+
+  const io::Node loops = root["loops"];
+  if (!loops.IsSequence() || loops.size() == 0) loops.Fail("expected a non-empty list of loops");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    const io::Node l = loops.At(i);
+    l.ExpectOnlyKeys({"name", "degree", "fixed"});
+    LoopConfig loop;
+    const io::Node name = l["name"];
+    loop.name = name.AsString();
+    if (!multicopter::ParseLoopKind(loop.name, &loop.kind)) {
+      name.Fail("unknown loop (expected x_pitch, y_roll, z or psi)");
+    }
+    if (!names.insert(loop.name).second) name.Fail("duplicate loop");
+    const io::Node degree = l["degree"];
+    const long d = degree.AsInt();
+    if (d < 0 || d > 6) degree.Fail("degree must be between 0 and 6");
+    loop.degree = static_cast<int>(d);
+    loop.gain_names = multicopter::LoopGainNames(loop.kind);
+    if (const auto fixed = l.Optional("fixed")) {
+      if (!fixed->IsSequence()) fixed->Fail("expected a list of fixed coefficients");
+      std::set<int> powers;
+      for (std::size_t k = 0; k < fixed->size(); ++k) {
+        const io::Node f = fixed->At(k);
+        FixedCoefficient fc = ParseFixed(f, loop, c.gravity);
+        if (!powers.insert(fc.power).second) f["power"].Fail("power fixed twice");
+        loop.fixed.push_back(std::move(fc));
+      }
+    }
+    c.loops.push_back(std::move(loop));
+  }
+  return c;
+}
+
+}  // namespace ftc::config

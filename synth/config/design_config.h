@@ -1,0 +1,68 @@
+#pragma once
+// A design configuration (models/hexa.yaml): which requirements, which loops with which gain
+// surfaces, and the fault levels to design for. Schema (all keys checked):
+//
+//   name: hexa
+//   requirements: ../requirements/medium_multicopter.yaml   # relative to this file
+//   gravity: 9.81                         # optional (m/s^2)
+//   command_filter_tau: 0                 # optional (s); 0 = no command filter in the models
+//   design_gammas: {from: 0, to: 0.8, count: 17}   # or a list; each in [0, 1)
+//   table_gammas: [0, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1]  # optional: Table 3 columns, in [0, 1]
+//   loops:
+//     - name: x_pitch                     # x_pitch | y_roll | z | psi
+//       degree: 2                         # K(gamma) = sum_{j<=degree} K_j gamma^j
+//       fixed:                            # optional: coefficients that are not tuned
+//         - power: 0
+//           nominal_poles: [-2.5, [-2.25, 3.85], [-2.25, -3.85], [-1.45, 1.65], [-1.45, -1.65]]
+//         # or  gains: [K_1, ..., K_n, K_i]    (the whole coefficient)
+//         # or  entries: {Kq: 0}              (some entries, by gain name)
+//
+// nominal_poles fixes K_0 to the gains that place the poles of the integral-augmented loop
+// plant (the paper, section 3.1). Every problem is an io::InputError with file, line and key.
+
+#include <Eigen/Dense>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "synth/config/requirements_file.h"
+#include "synth/multicopter/loop_model.h"
+
+namespace ftc::config {
+
+struct FixedCoefficient {
+  int power = 0;
+  std::map<int, double> entries;  // gain index -> value
+  std::string source;             // "gains", "entries" or "nominal poles"
+};
+
+struct LoopConfig {
+  std::string name;
+  multicopter::LoopKind kind = multicopter::LoopKind::kXPitch;
+  int degree = 1;
+  std::vector<FixedCoefficient> fixed;
+  std::vector<std::string> gain_names;
+};
+
+struct DesignConfig {
+  std::string file;
+  std::string name;
+  std::string requirements_path;  // resolved against the config's folder
+  RequirementSet requirements;
+  double gravity = 9.81;
+  double command_filter_tau = 0.0;
+  std::vector<double> design_gammas;
+  std::vector<double> table_gammas;
+  std::vector<LoopConfig> loops;
+
+  multicopter::LoopModelOptions ModelOptions() const { return {gravity, command_filter_tau}; }
+};
+
+DesignConfig LoadDesignConfig(const std::string& path);
+
+// The gains [K_1 ... K_n, K_i] (paper convention) whose closed loop of the augmented plant of
+// `kind` has the given poles (pole placement, synth/lti/pole_placement.h).
+Eigen::RowVectorXd NominalGainsFromPoles(multicopter::LoopKind kind, double gravity,
+                                         const Eigen::VectorXcd& poles);
+
+}  // namespace ftc::config

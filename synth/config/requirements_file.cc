@@ -1,0 +1,216 @@
+#include "synth/config/requirements_file.h"
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "synth/io/input_error.h"
+
+namespace ftc::config {
+namespace {
+
+using goals::GoalType;
+using goals::Requirement;
+
+std::vector<std::string> SignalList(const io::Node& n) {
+  std::vector<std::string> out;
+  if (n.IsScalar()) {
+    out.push_back(n.AsString());
+  } else {
+    if (!n.IsSequence() || n.size() == 0) n.Fail("expected a signal name or a list of names");
+    for (std::size_t i = 0; i < n.size(); ++i) out.push_back(n.At(i).AsString());
+  }
+  for (const auto& s : out) {
+    if (s.empty()) n.Fail("empty signal name");
+  }
+  return out;
+}
+
+std::complex<double> Root(const io::Node& n) {
+  if (n.IsScalar()) return {n.AsDouble(), 0.0};
+  if (n.IsSequence() && n.size() == 2) return {n.At(0).AsDouble(), n.At(1).AsDouble()};
+  n.Fail("expected a real root or [re, im]");
+}
+
+goals::FrequencyBand Band(const io::Node& n) {
+  if (!n.IsSequence() || n.size() != 2) n.Fail("expected [low, high] in rad/s");
+  goals::FrequencyBand b;
+  b.low = n.At(0).AsNonNegativeDouble();
+  const io::Node hi = n.At(1);
+  if (hi.IsScalar() && (hi.AsString() == "inf" || hi.AsString() == ".inf")) {
+    b.high = INFINITY;
+  } else {
+    b.high = hi.AsPositiveDouble();
+  }
+  if (!(b.high > b.low)) n.Fail("focus band needs low < high");
+  return b;
+}
+
+// Calls `f`, turning std::invalid_argument from a library check into an InputError at `n`.
+template <typename F>
+auto AtNode(const io::Node& n, F&& f) {
+  try {
+    return f();
+  } catch (const std::invalid_argument& e) {
+    n.Fail(e.what());
+  }
+}
+
+void ReadGainWeight(const io::Node& item, Requirement& r) {
+  const bool has_profile = item.Has("max_gain");
+  const bool has_weight = item.Has("weight");
+  if (has_profile == has_weight) {
+    item.Fail("a gain goal needs exactly one of 'max_gain' (frd profile) and 'weight' (zpk)");
+  }
+  if (has_profile) {
+    const io::Node p = item["max_gain"];
+    p.ExpectOnlyKeys({"gains", "frequencies"});
+    r.profile.gains = p["gains"].AsVector();
+    const io::Node fn = p["frequencies"];
+    r.profile.frequencies = fn.AsVector();
+    if (r.profile.gains.size() != r.profile.frequencies.size()) {
+      fn.Fail("needs as many frequencies as gains (" + std::to_string(r.profile.gains.size()) + ")");
+    }
+    for (std::size_t i = 0; i < r.profile.gains.size(); ++i) {
+      if (!(r.profile.gains[i] > 0.0)) p["gains"].At(i).Fail("gains must be positive");
+      if (r.profile.frequencies[i] < 0.0) fn.At(i).Fail("frequencies must not be negative");
+      if (i > 0 && !(r.profile.frequencies[i] > r.profile.frequencies[i - 1])) {
+        fn.At(i).Fail("frequencies must be strictly increasing");
+      }
+    }
+    const goals::WeightFit fit = AtNode(p, [&] { return goals::FitWeight(r.profile); });
+    r.weight = fit.weight;
+    r.weight_from_profile = true;
+    r.weight_fit_error_db = fit.max_error_db;
+  } else {
+    const io::Node w = item["weight"];
+    w.ExpectOnlyKeys({"zeros", "poles", "gain"});
+    goals::ZpkWeight zpk;
+    for (const char* key : {"zeros", "poles"}) {
+      if (const auto list = w.Optional(key)) {
+        if (!list->IsSequence()) list->Fail("expected a list of roots");
+        auto& roots = std::string(key) == "zeros" ? zpk.zeros : zpk.poles;
+        for (std::size_t i = 0; i < list->size(); ++i) {
+          const std::complex<double> z = Root(list->At(i));
+          if (!(z.real() < 0.0)) {
+            list->At(i).Fail(std::string("weight ") + key +
+                             " must be in the open left half plane (stable, minimum phase)");
+          }
+          roots.push_back(z);
+        }
+      }
+    }
+    zpk.gain = w["gain"].AsPositiveDouble();
+    r.weight = AtNode(w, [&] { return goals::ZpkToStateSpace(zpk); });
+  }
+}
+
+Requirement ParseOne(const io::Node& item) {
+  Requirement r;
+  r.file = item.file();
+  r.line = item.line();
+  const io::Node type_node = item["type"];
+  const std::string type = type_node.AsString();
+  if (type == "tracking") {
+    r.type = GoalType::kTracking;
+    item.ExpectOnlyKeys({"id", "type", "description", "loops", "hard", "focus", "from", "to",
+                         "response_time", "dc_error", "peak_error"});
+  } else if (type == "overshoot") {
+    r.type = GoalType::kOvershoot;
+    item.ExpectOnlyKeys({"id", "type", "description", "loops", "hard", "focus", "from", "to",
+                         "max_percent"});
+  } else if (type == "poles") {
+    r.type = GoalType::kPoles;
+    item.ExpectOnlyKeys({"id", "type", "description", "loops", "hard", "min_damping",
+                         "min_decay", "max_frequency"});
+  } else if (type == "margins") {
+    r.type = GoalType::kMargins;
+    item.ExpectOnlyKeys({"id", "type", "description", "loops", "hard", "focus", "at",
+                         "gain_margin_db", "phase_margin_deg"});
+  } else if (type == "gain") {
+    r.type = GoalType::kGain;
+    item.ExpectOnlyKeys({"id", "type", "description", "loops", "hard", "focus", "from", "to",
+                         "max_gain", "weight"});
+  } else {
+    type_node.Fail("unknown goal type (expected tracking, overshoot, poles, margins or gain)");
+  }
+  r.id = item["id"].AsString();
+  if (const auto d = item.Optional("description")) r.description = d->AsString();
+  if (const auto l = item.Optional("loops")) r.loops = SignalList(*l);
+  if (const auto h = item.Optional("hard")) r.hard = h->AsBool();
+  if (const auto f = item.Optional("focus")) r.focus = Band(*f);
+
+  switch (r.type) {
+    case GoalType::kTracking: {
+      r.from = SignalList(item["from"]);
+      r.to = SignalList(item["to"]);
+      r.response_time = item["response_time"].AsPositiveDouble();
+      const io::Node dc = item["dc_error"];
+      r.dc_error = dc.AsPositiveDouble();
+      if (!(r.dc_error < 1.0)) dc.Fail("dc_error is a ratio and must be below 1");
+      r.peak_error = 1.0;
+      if (const auto p = item.Optional("peak_error")) r.peak_error = p->AsPositiveDouble();
+      if (r.from.size() != r.to.size()) item["to"].Fail("tracking needs as many outputs as references");
+      break;
+    }
+    case GoalType::kOvershoot: {
+      r.from = SignalList(item["from"]);
+      r.to = SignalList(item["to"]);
+      const io::Node m = item["max_percent"];
+      r.max_overshoot_percent = m.AsPositiveDouble();
+      if (!(r.max_overshoot_percent < 100.0)) m.Fail("max_percent must be below 100");
+      break;
+    }
+    case GoalType::kPoles: {
+      if (const auto z = item.Optional("min_damping")) {
+        r.poles.min_damping = z->AsNonNegativeDouble();
+        if (!(r.poles.min_damping < 1.0)) z->Fail("min_damping must be below 1");
+      }
+      if (const auto d = item.Optional("min_decay")) r.poles.min_decay = d->AsNonNegativeDouble();
+      if (const auto w = item.Optional("max_frequency")) r.poles.max_frequency = w->AsPositiveDouble();
+      break;
+    }
+    case GoalType::kMargins: {
+      r.at = SignalList(item["at"]);
+      r.gain_margin_db = item["gain_margin_db"].AsPositiveDouble();
+      const io::Node pm = item["phase_margin_deg"];
+      r.phase_margin_deg = pm.AsPositiveDouble();
+      if (!(r.phase_margin_deg < 90.0)) pm.Fail("phase_margin_deg must be below 90");
+      const double alpha = goals::DiskSizeForMargins(r.gain_margin_db, r.phase_margin_deg);
+      if (!(alpha < 2.0)) item.Fail("margin targets ask for a disk larger than any loop can have");
+      break;
+    }
+    case GoalType::kGain:
+      r.from = SignalList(item["from"]);
+      r.to = SignalList(item["to"]);
+      ReadGainWeight(item, r);
+      break;
+  }
+  return r;
+}
+
+}  // namespace
+
+RequirementSet ParseRequirements(const io::Node& root) {
+  root.ExpectOnlyKeys({"name", "description", "requirements"});
+  RequirementSet set;
+  set.file = root.file();
+  if (const auto n = root.Optional("name")) set.name = n->AsString();
+  const io::Node list = root["requirements"];
+  if (!list.IsSequence() || list.size() == 0) list.Fail("expected a non-empty list of requirements");
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const io::Node item = list.At(i);
+    if (!item.IsMap()) item.Fail("expected a requirement (a mapping)");
+    Requirement r = ParseOne(item);
+    if (!ids.insert(r.id).second) item["id"].Fail("duplicate requirement id");
+    set.requirements.push_back(std::move(r));
+  }
+  return set;
+}
+
+RequirementSet LoadRequirements(const std::string& path) {
+  return ParseRequirements(io::Node::LoadFile(path));
+}
+
+}  // namespace ftc::config

@@ -1,0 +1,21 @@
+#include "synth/control/gain_schedule.h"
+
+#include <cassert>
+
+namespace ftc::control {
+
+Eigen::RowVectorXd LoopGains::Evaluate(double gamma) const {
+  assert(!coefficients.empty());
+  Eigen::RowVectorXd k = coefficients.back();
+  for (int j = degree() - 1; j >= 0; --j) k = k * gamma + coefficients[static_cast<std::size_t>(j)];
+  return k;
+}
+
+const LoopGains* GainSchedule::Find(const std::string& loop) const {
+  for (const auto& l : loops) {
+    if (l.loop == loop) return &l;
+  }
+  return nullptr;
+}
+
+}  // namespace ftc::control

@@ -1,0 +1,43 @@
+#pragma once
+// Synthesis of the paper's design: each loop's gain surface tuned by the general tuner
+// (synth/tuner) on all of the loop's design points at once. The loop design (design_problem.h)
+// becomes a tuner::TuningProblem: the free coefficients of the surface are the parameters,
+// each design point's gain is the surface at its gamma (affine in the parameters), and the
+// point's goals are the loop's requirements on its model.
+//
+// Defaults (documented in the README): the first start is the nominal controller (every free
+// coefficient 0, i.e. K(gamma) = K_0), random starts are normal around it with a standard
+// deviation of max(1, |K_0|) per gain entry, parameters are bounded to +-1e4.
+
+#include <string>
+#include <vector>
+
+#include "synth/config/design_config.h"
+#include "synth/control/gain_schedule.h"
+#include "synth/design/design_problem.h"
+#include "synth/tuner/tuner.h"
+
+namespace ftc::design {
+
+struct LoopSynthesis {
+  std::string loop;
+  control::LoopGains gains;
+  tuner::TunerResult result;
+  double seconds = 0.0;
+};
+
+struct SynthesisResult {
+  control::GainSchedule schedule;
+  std::vector<LoopSynthesis> loops;
+  bool feasible = true;   // every loop stable at every design point and hard goals met
+  double seconds = 0.0;
+};
+
+tuner::TuningProblem MakeTuningProblem(const LoopDesign& design);
+
+// The loop's gains for a parameter vector of MakeTuningProblem(design).
+control::LoopGains GainsFromParameters(const LoopDesign& design, const Eigen::VectorXd& x);
+
+SynthesisResult Synthesize(const config::DesignConfig& config, const tuner::TunerOptions& options);
+
+}  // namespace ftc::design

@@ -1,0 +1,96 @@
+#include "synth/goals/goal.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ftc::goals {
+namespace {
+
+std::vector<std::string> Concat(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// The generalised plant from `from` (+ controls) to `to` (+ measurements).
+GoalPlant PlantFor(const lti::Interconnection& model, const ControllerPorts& ports,
+                   const std::vector<std::string>& from, const std::vector<std::string>& to) {
+  const lti::StateSpace P =
+      model.IoTransfer(Concat(from, ports.controls), Concat(to, ports.measurements));
+  // Names may stand for vector signals: count the controller's ports by what they expand to.
+  const lti::StateSpace ports_only = model.IoTransfer(ports.controls, ports.measurements);
+  return GoalPlant{P, P.nu() - ports_only.nu(), P.ny() - ports_only.ny()};
+}
+
+// diag(w, ..., w) with `copies` copies of a SISO weight.
+lti::StateSpace Replicate(const lti::StateSpace& w, int copies) {
+  lti::StateSpace out = w;
+  for (int k = 1; k < copies; ++k) out = lti::Append(out, w);
+  return out;
+}
+
+}  // namespace
+
+Goal::Goal(const Requirement& requirement, const lti::Interconnection& model,
+           const ControllerPorts& ports, const std::vector<double>& grid)
+    : requirement_(requirement) {
+  const Requirement& r = requirement_;
+  WeightedGainSpec spec;
+  spec.band = r.focus;
+  switch (r.type) {
+    case GoalType::kPoles:
+      plant_ = PlantFor(model, ports, {}, {});
+      return;
+    case GoalType::kTracking: {
+      plant_ = PlantFor(model, ports, r.from, r.to);
+      if (plant_.nw != plant_.nz) {
+        throw std::invalid_argument("tracking goal '" + r.id + "': needs as many references as outputs");
+      }
+      // Error transfer I - T: negate the goal rows, then add I to D11.
+      plant_.P.C.topRows(plant_.nz) *= -1.0;
+      plant_.P.D.topRows(plant_.nz) *= -1.0;
+      plant_.P.D.topLeftCorner(plant_.nz, plant_.nw) += Eigen::MatrixXd::Identity(plant_.nz, plant_.nw);
+      spec.left = Replicate(InverseTrackingErrorBound(r.response_time, r.dc_error, r.peak_error),
+                            plant_.nz);
+      break;
+    }
+    case GoalType::kOvershoot:
+      plant_ = PlantFor(model, ports, r.from, r.to);
+      spec.scale = 1.0 / PeakGainForOvershoot(r.max_overshoot_percent);
+      break;
+    case GoalType::kMargins: {
+      plant_ = PlantFor(model, ports, r.at, r.at);
+      // S - I/2: the balanced (skew 0) disk-margin test, alpha_max = 1 / ||S - I/2||_inf.
+      plant_.P.D.topLeftCorner(plant_.nz, plant_.nw) -=
+          0.5 * Eigen::MatrixXd::Identity(plant_.nz, plant_.nw);
+      spec.scale = DiskSizeForMargins(r.gain_margin_db, r.phase_margin_deg);
+      break;
+    }
+    case GoalType::kGain:
+      plant_ = PlantFor(model, ports, r.from, r.to);
+      if (r.weight.nx() > 0 || r.weight.D.size() > 0) spec.left = Replicate(r.weight, plant_.nz);
+      break;
+  }
+  gain_.emplace(plant_, std::move(spec), grid);
+}
+
+GoalValue Goal::OnGrid(const Eigen::MatrixXd& K) const {
+  if (IsPoleGoal()) {
+    const PoleGoalValue p = EvaluatePoleGoal(plant_, requirement_.poles, K, true);
+    return GoalValue{p.value, std::nan(""), p.dK};
+  }
+  return gain_->OnGrid(K);
+}
+
+GoalValue Goal::Certified(const Eigen::MatrixXd& K) const {
+  if (IsPoleGoal()) {
+    const PoleGoalValue p = EvaluatePoleGoal(plant_, requirement_.poles, K, false);
+    return GoalValue{p.value, std::nan(""), {}};
+  }
+  return gain_->Certified(K);
+}
+
+void Goal::AddFrequency(double w) {
+  if (gain_) gain_->AddFrequency(w);
+}
+
+}  // namespace ftc::goals

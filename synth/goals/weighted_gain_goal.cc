@@ -1,0 +1,173 @@
+#include "synth/goals/weighted_gain_goal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "synth/lti/hinf_norm.h"
+#include "synth/lti/interconnect.h"
+
+namespace ftc::goals {
+namespace {
+
+bool IsIdentityWeight(const lti::StateSpace& w) { return w.nx() == 0 && w.D.size() == 0; }
+
+lti::StateSpace Identity(int n) {
+  return lti::StateSpace::Gain(Eigen::MatrixXd::Identity(n, n));
+}
+
+}  // namespace
+
+WeightedGainGoal::WeightedGainGoal(GoalPlant plant, WeightedGainSpec spec,
+                                   const std::vector<double>& grid)
+    : plant_(std::move(plant)), spec_(std::move(spec)) {
+  const int nu = plant_.nu(), ny = plant_.ny();
+  if (plant_.nw < 1 || plant_.nz < 1 || nu < 1 || ny < 1) {
+    throw std::invalid_argument("WeightedGainGoal: the plant needs nw, nz, nu, ny >= 1");
+  }
+  if (!plant_.P.D.bottomRightCorner(ny, nu).isZero(0.0)) {
+    throw std::invalid_argument("WeightedGainGoal: the plant must have D22 = 0");
+  }
+  if (!IsIdentityWeight(spec_.left) && spec_.left.nu() != plant_.nz) {
+    throw std::invalid_argument("WeightedGainGoal: left weight has " +
+                                std::to_string(spec_.left.nu()) + " inputs, the goal has " +
+                                std::to_string(plant_.nz) + " outputs");
+  }
+  if (!IsIdentityWeight(spec_.right) && spec_.right.ny() != plant_.nw) {
+    throw std::invalid_argument("WeightedGainGoal: right weight has " +
+                                std::to_string(spec_.right.ny()) + " outputs, the goal has " +
+                                std::to_string(plant_.nw) + " inputs");
+  }
+  if (!(spec_.band.low >= 0.0) || !(spec_.band.high > spec_.band.low)) {
+    throw std::invalid_argument("WeightedGainGoal: band must satisfy 0 <= low < high");
+  }
+  // Pw = diag(W_L, I_ny) P diag(W_R, I_nu).
+  lti::StateSpace Pw = plant_.P;
+  int nw = plant_.nw, nz = plant_.nz;
+  if (!IsIdentityWeight(spec_.right)) {
+    Pw = lti::Series(lti::Append(spec_.right, Identity(nu)), Pw);
+    nw = spec_.right.nu();
+  }
+  if (!IsIdentityWeight(spec_.left)) {
+    Pw = lti::Series(Pw, lti::Append(spec_.left, Identity(ny)));
+    nz = spec_.left.ny();
+  }
+  weighted_ = GoalPlant{std::move(Pw), nw, nz};
+
+  std::vector<double> all = grid;
+  if (spec_.band.low > 0.0) all.push_back(spec_.band.low);
+  if (std::isfinite(spec_.band.high)) all.push_back(spec_.band.high);
+  for (double w : all) AddFrequency(w);
+}
+
+void WeightedGainGoal::AddFrequency(double w) {
+  if (!std::isfinite(w) || !spec_.band.Contains(w)) return;
+  const auto it = std::lower_bound(grid_.begin(), grid_.end(), w);
+  if (it != grid_.end() && *it == w) return;
+  grid_.insert(it, w);
+}
+
+lti::StateSpace WeightedGainGoal::ClosedLoopWithSensitivities(const Eigen::MatrixXd& K) const {
+  const auto& P = weighted_.P;
+  const int nw = weighted_.nw, nz = weighted_.nz, nu = weighted_.nu(), ny = weighted_.ny();
+  const Eigen::MatrixXd B1 = P.B.leftCols(nw), B2 = P.B.rightCols(nu);
+  const Eigen::MatrixXd C1 = P.C.topRows(nz), C2 = P.C.bottomRows(ny);
+  const Eigen::MatrixXd D11 = P.D.topLeftCorner(nz, nw), D12 = P.D.topRightCorner(nz, nu);
+  const Eigen::MatrixXd D21 = P.D.bottomLeftCorner(ny, nw);
+  lti::StateSpace s;
+  s.A = P.A + B2 * K * C2;                                   // A_c
+  s.B.resize(P.nx(), nw + nu);
+  s.B << B1 + B2 * K * D21, B2;                              // [B_c, B2]
+  s.C.resize(nz + ny, P.nx());
+  s.C << C1 + D12 * K * C2, C2;                              // [C_c; C2]
+  s.D = Eigen::MatrixXd::Zero(nz + ny, nw + nu);
+  s.D.topLeftCorner(nz, nw) = D11 + D12 * K * D21;           // D_c
+  s.D.topRightCorner(nz, nu) = D12;
+  s.D.bottomLeftCorner(ny, nw) = D21;
+  return s;
+}
+
+double WeightedGainGoal::Sigma(const lti::FrequencyResponse& response, double w,
+                               const Eigen::MatrixXd& K, Eigen::MatrixXd* dK) const {
+  (void)K;
+  using Mat = Eigen::MatrixXcd;
+  const int nw = weighted_.nw, nz = weighted_.nz;
+  Mat G;
+  try {
+    G = response.AtFrequency(w);  // [[T, P12c], [P21c, .]]
+  } catch (const std::invalid_argument&) {
+    // jw is a closed-loop pole: the gain is unbounded there.
+    if (dK != nullptr) *dK = Eigen::MatrixXd::Zero(weighted_.nu(), weighted_.ny());
+    return std::numeric_limits<double>::infinity();
+  }
+  const Mat T = G.topLeftCorner(nz, nw);
+  double sigma;
+  Eigen::VectorXcd u, v;
+  if (nz == 1 && nw == 1) {
+    const std::complex<double> t = T(0, 0);
+    sigma = std::abs(t);
+    u = Eigen::VectorXcd::Constant(1, sigma > 0 ? t / sigma : std::complex<double>(1.0));
+    v = Eigen::VectorXcd::Constant(1, 1.0);
+  } else {
+    Eigen::JacobiSVD<Mat> svd(T, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    sigma = svd.singularValues()(0);
+    u = svd.matrixU().col(0);
+    v = svd.matrixV().col(0);
+  }
+  if (dK != nullptr) {
+    const int nu = weighted_.nu(), ny = weighted_.ny();
+    const Mat P12c = G.topRightCorner(nz, nu);
+    const Mat P21c = G.bottomLeftCorner(ny, nw);
+    const Eigen::VectorXcd alpha = (u.adjoint() * P12c).transpose();  // (3)
+    const Eigen::VectorXcd beta = P21c * v;
+    *dK = spec_.scale * (alpha * beta.transpose()).real();
+  }
+  return spec_.scale * sigma;
+}
+
+GoalValue WeightedGainGoal::OnGrid(const Eigen::MatrixXd& K) const {
+  GoalValue best;
+  best.frequency = std::nan("");
+  if (grid_.empty()) {
+    best.dK = Eigen::MatrixXd::Zero(K.rows(), K.cols());
+    return best;
+  }
+  const lti::FrequencyResponse response(ClosedLoopWithSensitivities(K));
+  best.value = -1.0;
+  std::size_t best_k = 0;
+  for (std::size_t k = 0; k < grid_.size(); ++k) {
+    const double s = Sigma(response, grid_[k], K, nullptr);
+    if (!(s <= best.value)) {  // also takes a NaN, which then propagates
+      best.value = s;
+      best_k = k;
+      if (std::isnan(s)) break;
+    }
+  }
+  best.frequency = grid_[best_k];
+  Sigma(response, grid_[best_k], K, &best.dK);
+  return best;
+}
+
+double WeightedGainGoal::AtFrequency(const Eigen::MatrixXd& K, double w) const {
+  const lti::FrequencyResponse response(ClosedLoopWithSensitivities(K));
+  return Sigma(response, w, K, nullptr);
+}
+
+lti::StateSpace WeightedGainGoal::WeightedClosedLoop(const Eigen::MatrixXd& K) const {
+  const lti::StateSpace s = ClosedLoopWithSensitivities(K);
+  const int nw = weighted_.nw, nz = weighted_.nz;
+  return lti::StateSpace{s.A, s.B.leftCols(nw), s.C.topRows(nz), s.D.topLeftCorner(nz, nw)};
+}
+
+GoalValue WeightedGainGoal::Certified(const Eigen::MatrixXd& K) const {
+  lti::HinfNormOptions options;
+  options.frequency_low = spec_.band.low;
+  options.frequency_high = spec_.band.high;
+  const lti::HinfNormResult r = lti::HinfNorm(WeightedClosedLoop(K), options);
+  GoalValue out;
+  out.value = std::isinf(r.norm) ? r.norm : spec_.scale * r.norm;
+  out.frequency = r.peak_frequency;
+  return out;
+}
+
+}  // namespace ftc::goals

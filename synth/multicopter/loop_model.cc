@@ -1,0 +1,112 @@
+#include "synth/multicopter/loop_model.h"
+
+#include <stdexcept>
+
+namespace ftc::multicopter {
+
+const char* LoopKindName(LoopKind kind) {
+  switch (kind) {
+    case LoopKind::kXPitch: return "x_pitch";
+    case LoopKind::kYRoll: return "y_roll";
+    case LoopKind::kZ: return "z";
+    case LoopKind::kPsi: return "psi";
+  }
+  return "?";
+}
+
+bool ParseLoopKind(const std::string& name, LoopKind* kind) {
+  for (LoopKind k : {LoopKind::kXPitch, LoopKind::kYRoll, LoopKind::kZ, LoopKind::kPsi}) {
+    if (name == LoopKindName(k)) {
+      *kind = k;
+      return true;
+    }
+  }
+  return false;
+}
+
+int LoopStateCount(LoopKind kind) {
+  return (kind == LoopKind::kXPitch || kind == LoopKind::kYRoll) ? 4 : 2;
+}
+
+std::vector<std::string> LoopGainNames(LoopKind kind) {
+  switch (kind) {
+    case LoopKind::kXPitch: return {"Kx", "Kxdot", "Ktheta", "Kq", "Kix"};
+    case LoopKind::kYRoll: return {"Ky", "Kydot", "Kphi", "Kp", "Kiy"};
+    case LoopKind::kZ: return {"Kz", "Kzdot", "Kiz"};
+    case LoopKind::kPsi: return {"Kpsi", "Kr", "Kipsi"};
+  }
+  return {};
+}
+
+lti::StateSpace LoopPlant(LoopKind kind, double gravity) {
+  const int n = LoopStateCount(kind);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, 1);
+  // A chain of integrators: position <- velocity (<- g * angle <- rate).
+  for (int i = 0; i + 1 < n; ++i) A(i, i + 1) = 1.0;
+  if (kind == LoopKind::kXPitch) A(1, 2) = gravity;   // xddot = g theta
+  if (kind == LoopKind::kYRoll) A(1, 2) = -gravity;   // yddot = -g phi
+  B(n - 1, 0) = 1.0;
+  return lti::StateSpace::Make(A, B, Eigen::MatrixXd::Identity(n, n), Eigen::MatrixXd::Zero(n, 1));
+}
+
+lti::StateSpace AugmentedLoopPlant(LoopKind kind, double gravity) {
+  const lti::StateSpace p = LoopPlant(kind, gravity);
+  const int n = p.nx();
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  A.topLeftCorner(n, n) = p.A;
+  A(n, 0) = -1.0;  // e_I' = x_r - x with x_r = 0
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n + 1, 1);
+  B.topRows(n) = p.B;
+  return lti::StateSpace::Make(A, B, Eigen::MatrixXd::Identity(n + 1, n + 1),
+                               Eigen::MatrixXd::Zero(n + 1, 1));
+}
+
+lti::Interconnection BuildLoopModel(LoopKind kind, double gamma, const LoopModelOptions& options) {
+  if (!(gamma >= 0.0 && gamma <= 1.0)) {
+    throw std::invalid_argument("BuildLoopModel: gamma must be in [0, 1], got " +
+                                std::to_string(gamma));
+  }
+  if (!(options.command_filter_tau >= 0.0)) {
+    throw std::invalid_argument("BuildLoopModel: command filter time constant must be >= 0");
+  }
+  const int n = LoopStateCount(kind);
+  const auto I1 = Eigen::MatrixXd::Identity(1, 1);
+  std::vector<lti::Block> blocks;
+  blocks.push_back(lti::GainBlock("plant_input", I1, {kControlSignal}, {"u"}));
+  blocks.push_back(lti::SumBlock("u_d = u + d"));
+  if (options.command_filter_tau > 0.0) {
+    const double a = 1.0 / options.command_filter_tau;
+    blocks.push_back(lti::MakeBlock(
+        "command_filter",
+        lti::StateSpace::Make(Eigen::MatrixXd::Constant(1, 1, -a), Eigen::MatrixXd::Constant(1, 1, a),
+                              I1, Eigen::MatrixXd::Zero(1, 1)),
+        {"u_d"}, {"u_f"}));
+  } else {
+    blocks.push_back(lti::GainBlock("command_filter", I1, {"u_d"}, {"u_f"}));
+  }
+  blocks.push_back(lti::GainBlock("fault", Eigen::MatrixXd::Constant(1, 1, 1.0 - gamma), {"u_f"},
+                                  {"u_p"}));
+  blocks.push_back(lti::MakeBlock("plant", LoopPlant(kind, options.gravity), {"u_p"}, {"xs"}));
+  Eigen::MatrixXd pick_y = Eigen::MatrixXd::Zero(1, n);
+  pick_y(0, 0) = 1.0;
+  blocks.push_back(lti::GainBlock("output", pick_y, {"xs"}, {"y"}));
+  blocks.push_back(lti::SumBlock("y_m = y + n"));
+  blocks.push_back(lti::SumBlock("e = r - y_m"));
+  blocks.push_back(lti::MakeBlock(
+      "integrator",
+      lti::StateSpace::Make(Eigen::MatrixXd::Zero(1, 1), I1, I1, Eigen::MatrixXd::Zero(1, 1)),
+      {"e"}, {"e_I"}));
+  // meas = [-y_m, -xs(2..n), e_I]
+  std::vector<std::string> meas_in = {"y_m"};
+  for (int i = 2; i <= n; ++i) meas_in.push_back("xs(" + std::to_string(i) + ")");
+  meas_in.push_back("e_I");
+  Eigen::MatrixXd M = -Eigen::MatrixXd::Identity(n + 1, n + 1);
+  M(n, n) = 1.0;
+  blocks.push_back(lti::GainBlock("measure", M, meas_in, lti::Expand(kMeasurementSignal, n + 1)));
+  std::vector<std::string> outputs = {"y", "e", "u"};
+  for (const auto& m : lti::Expand(kMeasurementSignal, n + 1)) outputs.push_back(m);
+  return lti::Connect(blocks, {"r", "d", "n", kControlSignal}, outputs, {"u"});
+}
+
+}  // namespace ftc::multicopter

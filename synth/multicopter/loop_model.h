@@ -1,0 +1,64 @@
+#pragma once
+// The normalised linear loop models of the paper (section 2.2 eq. 8, section 3.1 eq. 9),
+// each with the loss of virtual-control effectiveness gamma on its input and integral action,
+// built from blocks with lti::Connect (never as hand-written closed-loop matrices).
+//
+//   x-pitch:  d/dt [x, xdot, theta, q] :  xddot = g theta,   qdot = (1 - gamma_M) Mbar  (eq. 9)
+//   y-roll:   d/dt [y, ydot, phi, p]   :  yddot = -g phi,    pdot = (1 - gamma_L) Lbar  (eq. 8)
+//   z:        d/dt [z, zdot]           :  zddot = (1 - gamma_T) Tbar                     (eq. 8)
+//   psi:      d/dt [psi, r]            :  rdot  = (1 - gamma_N) Nbar                     (eq. 8)
+//
+// Block diagram (signal names in quotes, the names requirements refer to):
+//
+//   "u_c" (controller output, external input) -> "u" (analysis point: the plant input)
+//   "u_d" = "u" + "d"            (disturbance at the actuator input)
+//   "u_f" = filter("u_d")        (optional first-order command filter 1/(tau s + 1),
+//                                  tau = 0.01 s in the paper, section 3.4; identity when off)
+//   plant input = (1 - gamma) "u_f"   ->  states "xs(1..n)",  "y" = xs(1)
+//   "y_m" = "y" + "n"            (measurement noise on the regulated output)
+//   "e" = "r" - "y_m",  "e_I" = integral of "e"   (the integral state, section 3.1)
+//   "meas" = [-y_m, -xs(2), ..., -xs(n), e_I]   (what the static controller reads)
+//
+// so that the controller u = K meas with K = [K_1 ... K_n, K_i] (the paper's gains, e.g.
+// [K_x K_xdot K_theta K_q K_ix]) is the paper's law  u = -K_x x + K_ix e_I  (section 3.1).
+// External inputs: r, d, n, u_c. External outputs: y, e, u, meas(1..n+1). Analysis point: u.
+
+#include <string>
+#include <vector>
+
+#include "synth/lti/interconnect.h"
+
+namespace ftc::multicopter {
+
+enum class LoopKind { kXPitch, kYRoll, kZ, kPsi };
+
+struct LoopModelOptions {
+  double gravity = 9.81;
+  double command_filter_tau = 0.0;  // seconds; 0 = no filter
+};
+
+// "x_pitch", "y_roll", "z", "psi".
+const char* LoopKindName(LoopKind kind);
+// Inverse of LoopKindName; false when `name` is not one of them.
+bool ParseLoopKind(const std::string& name, LoopKind* kind);
+
+// Plant states of the loop (4 or 2) and the names of its gains, [state gains..., integral].
+int LoopStateCount(LoopKind kind);
+std::vector<std::string> LoopGainNames(LoopKind kind);
+
+// The open-loop plant (eq. 8/9) with unit input effectiveness: states xs, input the
+// normalised virtual control, output all states.
+lti::StateSpace LoopPlant(LoopKind kind, double gravity);
+
+// The plant augmented with the integral state e_I' = -y (reference zero), as used for pole
+// placement of the nominal gains (section 3.1): states [xs; e_I], input u.
+lti::StateSpace AugmentedLoopPlant(LoopKind kind, double gravity);
+
+// The loop model above at fault level gamma in [0, 1].
+lti::Interconnection BuildLoopModel(LoopKind kind, double gamma, const LoopModelOptions& options);
+
+// The controller ports of every loop model: controls {"u_c"}, measurements {"meas"}.
+inline const char* kControlSignal = "u_c";
+inline const char* kMeasurementSignal = "meas";
+
+}  // namespace ftc::multicopter

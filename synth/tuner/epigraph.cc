@@ -1,0 +1,61 @@
+#include "synth/tuner/epigraph.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ftc::tuner {
+
+Epigraph::Epigraph(const TuningProblem& problem) : problem_(problem) {
+  bool any_soft = false;
+  for (const auto& p : problem_.points) {
+    for (const auto& g : p.goals) any_soft = any_soft || !g.requirement().hard;
+    num_constraints_ += static_cast<int>(p.goals.size()) + 1;
+  }
+  hard_as_soft_ = !any_soft;
+}
+
+EpigraphEvaluation Epigraph::Evaluate(const Eigen::VectorXd& z, bool with_jacobian) const {
+  const int n = problem_.num_params;
+  const Eigen::VectorXd x = z.head(n);
+  const double t = z[n];
+  EpigraphEvaluation out;
+  out.c.resize(num_constraints_);
+  if (with_jacobian) out.jacobian = Eigen::MatrixXd::Zero(num_constraints_, n + 1);
+  out.max_abscissa = -std::numeric_limits<double>::infinity();
+  int row = 0;
+  for (const auto& point : problem_.points) {
+    const Eigen::MatrixXd K = point.gain.Evaluate(x);
+    for (const auto& goal : point.goals) {
+      const goals::GoalValue v = goal.OnGrid(K);
+      const bool soft = !goal.requirement().hard || hard_as_soft_;
+      double value = v.value;
+      const bool capped = !(value < kValueCap);  // also catches NaN and inf
+      if (capped) value = kValueCap;
+      out.c[row] = soft ? value - t : value - 1.0;
+      if (soft) out.worst_soft = std::max(out.worst_soft, value);
+      if (goal.requirement().hard) out.worst_hard = std::max(out.worst_hard, value);
+      if (with_jacobian) {
+        if (!capped && v.dK.size() > 0) {
+          Eigen::VectorXd grad = Eigen::VectorXd::Zero(n);
+          point.gain.AccumulateGradient(v.dK, grad);
+          out.jacobian.row(row).head(n) = grad.transpose();
+        }
+        out.jacobian(row, n) = soft ? -1.0 : 0.0;
+      }
+      ++row;
+    }
+    const goals::SpectralAbscissaValue a =
+        goals::ClosedLoopSpectralAbscissa(point.stability_plant, K, with_jacobian);
+    out.max_abscissa = std::max(out.max_abscissa, a.value);
+    out.c[row] = a.value + problem_.min_decay;
+    if (with_jacobian) {
+      Eigen::VectorXd grad = Eigen::VectorXd::Zero(n);
+      point.gain.AccumulateGradient(a.dK, grad);
+      out.jacobian.row(row).head(n) = grad.transpose();
+    }
+    ++row;
+  }
+  return out;
+}
+
+}  // namespace ftc::tuner

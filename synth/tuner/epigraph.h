@@ -1,0 +1,48 @@
+#pragma once
+// The epigraph form of the tuning problem (tuning_problem.h) over the grid values of the goals:
+//
+//   minimise t over z = [x; t]
+//   subject to  c_{p,g}(z) = f^grid_{p,g}(x) - t <= 0     soft goals
+//               c_{p,h}(z) = f^grid_{p,h}(x) - 1 <= 0     hard goals
+//               c_p(z)     = (alpha_p(x) + MinDecay) / s <= 0   stability, s = 1 rad/s
+//
+// Each f^grid is the largest value of a goal over its frequency grid (a nonsmooth max of
+// smooth functions); its gradient is that of the active grid point (weighted_gain_goal.h eq. 3,
+// pole_goal.h), chained to x through the affine gain (control::AffineGain). Values are capped
+// at kValueCap so that an unstable intermediate point cannot hand the solver an infinity.
+// With no soft goal, the hard goals play the soft role too (minimise their largest value).
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "synth/tuner/tuning_problem.h"
+
+namespace ftc::tuner {
+
+inline constexpr double kValueCap = 1e6;
+
+struct EpigraphEvaluation {
+  Eigen::VectorXd c;        // constraint values (m)
+  Eigen::MatrixXd jacobian; // m x (n + 1), when requested
+  double worst_soft = 0.0;  // max soft grid value (for progress/merit)
+  double worst_hard = 0.0;  // max hard grid value (0 without hard goals)
+  double max_abscissa = 0.0;  // max spectral abscissa over points
+};
+
+class Epigraph {
+ public:
+  explicit Epigraph(const TuningProblem& problem);
+
+  int num_params() const { return problem_.num_params; }
+  int num_constraints() const { return num_constraints_; }
+
+  // z = [x; t].
+  EpigraphEvaluation Evaluate(const Eigen::VectorXd& z, bool with_jacobian) const;
+
+ private:
+  const TuningProblem& problem_;
+  bool hard_as_soft_ = false;
+  int num_constraints_ = 0;
+};
+
+}  // namespace ftc::tuner

@@ -1,0 +1,99 @@
+#include "synth/config/design_config.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "synth/config/gains_file.h"
+#include "synth/io/input_error.h"
+
+namespace ftc::config {
+namespace {
+
+const std::string kRoot = FTC_SOURCE_DIR;
+
+// Writes `text` as a config beside a copy of the paper's requirements and loads it.
+std::string LoadError(const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "ftc_design_config_test";
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(kRoot + "/requirements/medium_multicopter.yaml", dir / "req.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  const auto path = dir / "c.yaml";
+  std::ofstream(path) << text;
+  try {
+    LoadDesignConfig(path.string());
+  } catch (const io::InputError& e) {
+    std::string msg = e.what();
+    const std::string prefix = path.string();
+    if (msg.rfind(prefix, 0) == 0) msg = "c.yaml" + msg.substr(prefix.size());
+    return msg;
+  }
+  return "no error";
+}
+
+const char* kHead = "name: t\nrequirements: req.yaml\n";
+
+TEST(DesignConfig, NominalPolesGiveThePapersGains) {
+  // Poles [-2.5, -2.25 +- 3.85j, -1.45 +- 1.65j] with g = 9.81: the characteristic polynomial
+  // s^5 + Kq s^4 + Ktheta s^3 + g Kxdot s^2 + g Kx s + g Ki (../shared/design.md).
+  Eigen::VectorXcd p(5);
+  p << -2.5, std::complex<double>(-2.25, 3.85), std::complex<double>(-2.25, -3.85),
+      std::complex<double>(-1.45, 1.65), std::complex<double>(-1.45, -1.65);
+  const Eigen::RowVectorXd k = NominalGainsFromPoles(multicopter::LoopKind::kXPitch, 9.81, p);
+  // Coefficients of prod (s - p_i), expanded by hand-independent code: multiply out.
+  Eigen::VectorXcd c = Eigen::VectorXcd::Zero(6);
+  c[0] = 1.0;
+  for (int i = 0; i < 5; ++i) {
+    for (int j = i + 1; j >= 1; --j) c[j] -= p[i] * c[j - 1];
+  }
+  const double g = 9.81;
+  EXPECT_NEAR(k[3], c[1].real(), 1e-10);       // Kq
+  EXPECT_NEAR(k[2], c[2].real(), 1e-10);       // Ktheta
+  EXPECT_NEAR(k[1], c[3].real() / g, 1e-10);   // Kxdot
+  EXPECT_NEAR(k[0], c[4].real() / g, 1e-10);   // Kx
+  EXPECT_NEAR(k[4], c[5].real() / g, 1e-10);   // Ki
+  const double printed[] = {30.0, 17.7, 56.3, 9.9, 24.5};
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(k[i], printed[i], 0.05) << i;
+}
+
+TEST(DesignConfig, BadInputs) {
+  EXPECT_EQ(LoadError(std::string(kHead) + "design_gammas: [0, 1]\nloops:\n  - {name: z, degree: 1}\n"),
+            "c.yaml:3: design_gammas[1]: gamma must be in [0, 1) (value: '1')");
+  EXPECT_EQ(LoadError(std::string(kHead) + "design_gammas: [0, -0.1]\nloops:\n  - {name: z, degree: 1}\n"),
+            "c.yaml:3: design_gammas[1]: gamma must be in [0, 1) (value: '-0.1')");
+  EXPECT_EQ(LoadError(std::string(kHead) + "design_gammas: [0, 0.5]\nloops:\n  - {name: w, degree: 1}\n"),
+            "c.yaml:5: loops[0].name: unknown loop (expected x_pitch, y_roll, z or psi) (value: 'w')");
+  EXPECT_EQ(LoadError(std::string(kHead) + "design_gammas: [0, 0.5]\n"), "c.yaml:1: loops: missing key");
+  EXPECT_EQ(LoadError(std::string(kHead) +
+                      "design_gammas: {from: 0, to: 1.2, count: 5}\nloops:\n  - {name: z, degree: 1}\n"),
+            "c.yaml:3: design_gammas: every gamma must be in [0, 1) (value: '{from: 0, to: 1.2, count: 5}')");
+  EXPECT_EQ(LoadError(std::string(kHead) +
+                      "design_gammas: [0]\nloops:\n  - name: z\n    degree: 1\n    fixed:\n"
+                      "      - {power: 0, gains: [1, 2]}\n"),
+            "c.yaml:8: loops[0].fixed[0].gains: expected 3 gains (z: [Ks..., Ki]) (value: '[1, 2]')");
+  EXPECT_EQ(LoadError("name: t\nrequirements: nowhere.yaml\ndesign_gammas: [0]\nloops: []\n"),
+            "c.yaml:2: requirements: requirements file not found (value: 'nowhere.yaml')");
+  EXPECT_EQ(LoadError(std::string(kHead) + "design_gammas: [0]\nloops:\n  - {name: z, degree: two}\n"),
+            "c.yaml:5: loops[0].degree: expected an integer (value: 'two')");
+}
+
+TEST(GainsFile, PaperGains) {
+  const control::GainSchedule s = LoadGainsFile(kRoot + "/models/paper_gains.yaml");
+  ASSERT_NE(s.Find("x_pitch"), nullptr);
+  EXPECT_EQ(s.Find("x_pitch")->degree(), 2);
+  EXPECT_EQ(s.Find("y_roll")->degree(), 1);
+  EXPECT_EQ(s.Find("psi")->coefficients[1][2], 4.5);
+}
+
+TEST(GainsFile, WrongRowLength) {
+  try {
+    ParseGains(io::Node::LoadString("loops:\n  z:\n    - [1, 2]\n", "g.yaml"));
+    FAIL();
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "g.yaml:3: loops.z[0]: expected 3 gains per row for z (value: '[1, 2]')");
+  }
+}
+
+}  // namespace
+}  // namespace ftc::config

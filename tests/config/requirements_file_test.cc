@@ -1,0 +1,105 @@
+#include "synth/config/requirements_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "synth/io/input_error.h"
+
+namespace ftc::config {
+namespace {
+
+const std::string kRoot = FTC_SOURCE_DIR;
+
+TEST(RequirementsFile, ThePapersTableOne) {
+  const RequirementSet set = LoadRequirements(kRoot + "/requirements/medium_multicopter.yaml");
+  ASSERT_EQ(set.requirements.size(), 8u);  // 7 requirements, tracking split x/y/z and psi
+  const auto& track = set.requirements[0];
+  EXPECT_EQ(track.type, goals::GoalType::kTracking);
+  EXPECT_EQ(track.response_time, 3.0);
+  EXPECT_EQ(track.dc_error, 1e-4);
+  EXPECT_EQ(track.focus.high, 0.1);
+  EXPECT_FALSE(track.AppliesTo("psi"));
+  EXPECT_TRUE(set.requirements[1].AppliesTo("psi"));
+  EXPECT_EQ(set.requirements[1].response_time, 4.0);
+  const auto& poles = set.requirements[3];
+  EXPECT_EQ(poles.poles.min_damping, 0.6);
+  EXPECT_EQ(poles.poles.min_decay, 1.5);
+  EXPECT_TRUE(std::isinf(poles.poles.max_frequency));
+  const auto& dist = set.requirements[5];
+  EXPECT_TRUE(dist.weight_from_profile);
+  EXPECT_EQ(dist.weight.nx(), 2);  // W = 1/(s + 0.1)^2
+}
+
+struct Bad {
+  const char* name;
+  const char* yaml;
+  const char* expected;  // exact one-line message, file "r.yaml"
+};
+
+class BadRequirements : public ::testing::TestWithParam<Bad> {};
+
+TEST_P(BadRequirements, OneLineErrorWithLineKeyAndValue) {
+  try {
+    ParseRequirements(io::Node::LoadString(GetParam().yaml, "r.yaml"));
+    FAIL() << "expected an InputError";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), GetParam().expected);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadRequirements,
+    ::testing::Values(
+        Bad{"missing_list", "name: x\n", "r.yaml:1: requirements: missing key"},
+        Bad{"unknown_type", "requirements:\n  - id: a\n    type: speed\n",
+            "r.yaml:3: requirements[0].type: unknown goal type (expected tracking, overshoot, "
+            "poles, margins or gain) (value: 'speed')"},
+        Bad{"missing_key",
+            "requirements:\n  - id: a\n    type: tracking\n    from: r\n    to: y\n    dc_error: 0.001\n",
+            "r.yaml:2: requirements[0].response_time: missing key"},
+        Bad{"wrong_type",
+            "requirements:\n  - id: a\n    type: overshoot\n    from: r\n    to: y\n    max_percent: lots\n",
+            "r.yaml:6: requirements[0].max_percent: expected a number (value: 'lots')"},
+        Bad{"negative_time",
+            "requirements:\n  - id: a\n    type: tracking\n    from: r\n    to: y\n"
+            "    response_time: -3\n    dc_error: 0.001\n",
+            "r.yaml:6: requirements[0].response_time: must be positive (value: '-3')"},
+        Bad{"negative_frequency",
+            "requirements:\n  - id: a\n    type: gain\n    from: d\n    to: y\n"
+            "    max_gain: {gains: [1, 2], frequencies: [-1, 2]}\n",
+            "r.yaml:6: requirements[0].max_gain.frequencies[0]: frequencies must not be negative "
+            "(value: '-1')"},
+        Bad{"non_increasing_frd",
+            "requirements:\n  - id: a\n    type: gain\n    from: d\n    to: y\n"
+            "    max_gain: {gains: [1, 2, 3], frequencies: [0, 2, 2]}\n",
+            "r.yaml:6: requirements[0].max_gain.frequencies[2]: frequencies must be strictly "
+            "increasing (value: '2')"},
+        Bad{"unknown_key",
+            "requirements:\n  - id: a\n    type: poles\n    min_decay: 1\n    colour: red\n",
+            "r.yaml:5: requirements[0].colour: unknown key (expected one of: id, type, "
+            "description, loops, hard, min_damping, min_decay, max_frequency)"},
+        Bad{"duplicate_id",
+            "requirements:\n  - id: a\n    type: poles\n  - id: a\n    type: poles\n",
+            "r.yaml:4: requirements[1].id: duplicate requirement id (value: 'a')"},
+        Bad{"negative_focus",
+            "requirements:\n  - id: a\n    type: overshoot\n    from: r\n    to: y\n"
+            "    max_percent: 5\n    focus: [-1, 2]\n",
+            "r.yaml:7: requirements[0].focus[0]: must not be negative (value: '-1')"},
+        Bad{"unstable_weight",
+            "requirements:\n  - id: a\n    type: gain\n    from: d\n    to: y\n"
+            "    weight: {poles: [0.5], gain: 1}\n",
+            "r.yaml:6: requirements[0].weight.poles[0]: weight poles must be in the open left "
+            "half plane (stable, minimum phase) (value: '0.5')"},
+        Bad{"both_weights",
+            "requirements:\n  - id: a\n    type: gain\n    from: d\n    to: y\n"
+            "    weight: {gain: 1}\n    max_gain: {gains: [1], frequencies: [0]}\n",
+            "r.yaml:2: requirements[0]: a gain goal needs exactly one of 'max_gain' (frd "
+            "profile) and 'weight' (zpk) (value: '{id: a, type: gain, from: d, to: y, weight: "
+            "{gain: 1}, max_gain: {gains: [1], frequ...')"},
+        Bad{"damping_above_one", "requirements:\n  - id: a\n    type: poles\n    min_damping: 1.5\n",
+            "r.yaml:4: requirements[0].min_damping: min_damping must be below 1 (value: '1.5')"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace ftc::config
