@@ -33,8 +33,8 @@
 //     realisation (e.g. s = 0 when L has an integrator, or the poles of L on the axis) are
 //     discarded by evaluating L there.
 //   Each candidate is then refined by Newton's method on the scalar function (log|L(jw)| for
-//   gain crossovers, Im L(jw) / |L(jw)| for phase crossovers) with dL/dw = -j C (jwI - A)^{-2} B, to a
-//   relative step of a few ulps, and kept only if its residual is below 1e-9.
+//   gain crossovers, Im L(jw) / |L(jw)| for phase crossovers) with dL/dw = -j C (jwI - A)^{-2} B,
+//   to a relative step of a few ulps, and kept only if its residual is below 1e-9.
 // Limitation: |D| = 1 makes |L(j inf)| = 1; that crossover "at infinity" is not reported.
 
 #include <vector>

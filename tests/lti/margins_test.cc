@@ -7,6 +7,7 @@
 #include <complex>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -247,6 +248,63 @@ TEST(Margins, CrossingsAreRootsOfTheScalarEquations) {
     EXPECT_LT(l.real(), 0.0);
     EXPECT_NEAR(l.imag() / std::abs(l), 0.0, kExact);
     EXPECT_NEAR(c.gain_margins[i], 1.0 / std::abs(l), kExact * c.gain_margins[i]);
+  }
+}
+
+TEST(Margins, CrossingsMatchADenseGridScan) {
+  // Independent check on random loops (fixed seed, uniform entries from the raw 32-bit
+  // mt19937 stream so the systems are the same on every platform): every sign change of
+  // |L| - 1, and of Im L where Re L < 0, on a fine logarithmic grid over [1e-3, 1e3] must
+  // bracket a reported crossing, and every reported crossing in that range must be found by
+  // the scan (no spurious roots).
+  std::mt19937 rng(20240611u);
+  auto uniform = [&]() { return -1.0 + 2.0 * (rng() / 4294967296.0); };
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 2 + trial % 5;
+    Eigen::MatrixXd A(n, n), B(n, 1), C(1, n), D(1, 1);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) A(i, j) = 3.0 * uniform();
+      B(i, 0) = uniform();
+      C(0, i) = 4.0 * uniform();
+    }
+    D(0, 0) = trial % 3 == 0 ? 0.3 * uniform() : 0.0;
+    const StateSpace L = StateSpace::Make(A, B, C, D);
+    const LoopCrossings c = ComputeAllCrossings(L);
+    const int kGridPoints = 200000;
+    std::vector<double> gain_brackets, phase_brackets;  // left ends of bracketing intervals
+    double w_prev = 1e-3;
+    Complex l_prev = Eval(L, w_prev);
+    for (int k = 1; k <= kGridPoints; ++k) {
+      const double w = 1e-3 * std::pow(1e6, static_cast<double>(k) / kGridPoints);
+      const Complex l = Eval(L, w);
+      if ((std::abs(l) > 1.0) != (std::abs(l_prev) > 1.0)) gain_brackets.push_back(w_prev);
+      if ((l.imag() > 0.0) != (l_prev.imag() > 0.0) && l.real() < 0.0 && l_prev.real() < 0.0 &&
+          std::abs(l) < 1e6) {
+        phase_brackets.push_back(w_prev);
+      }
+      w_prev = w;
+      l_prev = l;
+    }
+    const double ratio = std::pow(1e6, 1.0 / kGridPoints);
+    auto count_in = [&](const std::vector<double>& found, double lo, double hi) {
+      int count = 0;
+      for (double w : found) count += (w >= lo * (1.0 - 1e-12) && w <= hi * (1.0 + 1e-12));
+      return count;
+    };
+    for (double lo : gain_brackets) {
+      EXPECT_GE(count_in(c.gain_crossover_frequencies, lo, lo * ratio), 1)
+          << "trial " << trial << ": gain crossover missed near w = " << lo;
+    }
+    for (double lo : phase_brackets) {
+      EXPECT_GE(count_in(c.phase_crossover_frequencies, lo, lo * ratio), 1)
+          << "trial " << trial << ": phase crossover missed near w = " << lo;
+    }
+    auto in_scan = [](double w) { return w > 1e-3 && w < 1e3; };
+    int found_gain = 0, found_phase = 0;
+    for (double w : c.gain_crossover_frequencies) found_gain += in_scan(w);
+    for (double w : c.phase_crossover_frequencies) found_phase += in_scan(w);
+    EXPECT_EQ(found_gain, static_cast<int>(gain_brackets.size())) << "trial " << trial;
+    EXPECT_EQ(found_phase, static_cast<int>(phase_brackets.size())) << "trial " << trial;
   }
 }
 
