@@ -91,6 +91,7 @@ void BM_HinfNorm(benchmark::State& state) {
     benchmark::DoNotOptimize(r);
   }
   state.counters["iters_ham"] = r.iterations;
+  state.counters["evals"] = r.evaluations;
   state.counters["norm"] = r.norm;
 }
 BENCHMARK(BM_HinfNorm)->DenseRange(0, 5)->Unit(benchmark::kMicrosecond);
@@ -197,12 +198,22 @@ void BM_AB13DD(benchmark::State& state) {
   const StateSpace& sys = BenchSystem(static_cast<int>(state.range(0)));
   state.SetLabel(BenchName(static_cast<int>(state.range(0))));
   Ab13dd ab(sys);
-  double g = 0.0;
-  for (auto _ : state) {
-    g = ab.Norm(1e-10);
-    benchmark::DoNotOptimize(g);
+  // Setup check: the timed call (TOL 1e-10) must agree with HinfNorm to 1e-8 relative.
+  int info = 0;
+  const double g0 = ab.Norm(1e-10, nullptr, &info);
+  const double ours = HinfNorm(sys).norm;
+  if (info != 0 || !(std::abs(g0 - ours) <= kAgreementRel * ours)) {
+    state.SkipWithError("AB13DD and HinfNorm disagree");
+    return;
   }
-  state.counters["norm"] = g;
+  int changed = 0;  // timed calls whose result differs from the checked one
+  for (auto _ : state) {
+    const double g = ab.Norm(1e-10);
+    changed += (g != g0);
+  }
+  state.counters["norm"] = g0;
+  state.counters["rel_diff_vs_ours"] = std::abs(g0 - ours) / ours;
+  state.counters["changed"] = changed;
 }
 BENCHMARK(BM_AB13DD)->DenseRange(0, 5)->Unit(benchmark::kMicrosecond);
 

@@ -425,7 +425,7 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
       break;
     }
   }
-  return {best.f, best.w, true, iterations, converged};
+  return {best.f, best.w, true, iterations, converged, gain.evaluations()};
 }
 
 }  // namespace ftc::lti

@@ -79,6 +79,8 @@ struct HinfNormResult {
   int iterations;
   // False only when max_iterations was reached before the stopping test held.
   bool converged = true;
+  // Evaluations of sigma_max(G(jw)) used (test frequencies, bracketing, Brent, midpoints).
+  int evaluations = 0;
 };
 
 HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options = {});
