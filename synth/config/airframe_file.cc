@@ -166,7 +166,8 @@ airframe::Airframe ParseAirframe(const io::Node& node) {
   if (node.IsScalar()) {
     const std::string rel = node.AsString();
     const std::filesystem::path base = std::filesystem::path(node.file()).parent_path();
-    const std::filesystem::path path = std::filesystem::path(rel).is_absolute() ? rel : base / rel;
+    const std::filesystem::path path =
+        std::filesystem::path(rel).is_absolute() ? std::filesystem::path(rel) : base / rel;
     if (!std::filesystem::is_regular_file(path)) {
       node.Fail("airframe file not found: " + path.string());
     }
