@@ -4,6 +4,7 @@
 #   io/          user-input errors with file and line, YAML/JSON reading, JSON writer
 #   goals/       tuning goals: weights, goal plants, weighted-gain and pole goals
 #   control/     controller structure: polynomial gain surfaces, gain schedules
+#   airframe/    rotor geometry -> B_CA, pseudo-inverse, LAE->LVE, physical checks, MRAC model
 #   multicopter/ the paper's normalised loop models
 #   config/      loaders of requirements, design configurations and gains files
 #   tuner/       the structured multi-model tuner (general: knows no multicopter)
@@ -14,6 +15,7 @@ add_subdirectory(lti)
 add_subdirectory(io)
 add_subdirectory(goals)
 add_subdirectory(control)
+add_subdirectory(airframe)
 add_subdirectory(multicopter)
 add_subdirectory(config)
 add_subdirectory(tuner)
