@@ -1,0 +1,34 @@
+# codegen/: the header generator. ftc_codegen turns a GainSchedule and an Airframe (with its
+# derived data) into the runtime's airframe header; it depends on airframe, control and io,
+# never on the tuner or the goals. ftc_codegen_files and the ftccodegen tool add the file
+# readers (synth/config) on top.
+add_library(ftc_codegen
+  sha256.cc
+  atomic_write.cc
+  cpp_literal.cc
+  codegen_input.cc
+  resolved_input.cc
+  header_emitter.cc
+)
+add_library(ftc::codegen ALIAS ftc_codegen)
+target_include_directories(ftc_codegen PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(ftc_codegen PUBLIC cxx_std_20)
+target_link_libraries(ftc_codegen PUBLIC ftc::airframe ftc::control ftc::io PRIVATE ftc_warnings)
+
+add_library(ftc_codegen_files generate_from_files.cc)
+add_library(ftc::codegen_files ALIAS ftc_codegen_files)
+target_link_libraries(ftc_codegen_files PUBLIC ftc::codegen ftc::airframe_file ftc::config
+                      PRIVATE ftc_warnings)
+
+add_executable(ftccodegen ftccodegen_main.cc)
+target_link_libraries(ftccodegen PRIVATE ftc::codegen_files CLI11::CLI11 ftc_warnings)
+target_compile_definitions(ftccodegen PRIVATE FTC_VERSION="${PROJECT_VERSION}")
+set_target_properties(ftccodegen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Rewrites generated/*.hpp from generated/manifest.txt (review the diff, then commit).
+add_custom_target(regenerate_generated_headers
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:ftccodegen> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DMODE=update -P ${CMAKE_CURRENT_SOURCE_DIR}/generated_headers.cmake
+  DEPENDS ftccodegen
+  COMMENT "Regenerating generated/*.hpp"
+  VERBATIM)

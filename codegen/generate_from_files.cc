@@ -1,0 +1,33 @@
+#include "codegen/generate_from_files.h"
+
+#include <stdexcept>
+
+#include "codegen/codegen_input.h"
+#include "codegen/header_emitter.h"
+#include "codegen/resolved_input.h"
+#include "codegen/sha256.h"
+#include "synth/config/airframe_file.h"
+#include "synth/config/gains_file.h"
+#include "synth/io/input_error.h"
+#include "synth/io/yaml_node.h"
+
+namespace ftc::codegen {
+
+std::string GenerateHeaderFromFiles(const FileCodegenRequest& r) {
+  const airframe::Airframe airframe = config::LoadAirframeFile(r.airframe_path);
+  config::CheckAirframeHover(io::Node::LoadFile(r.airframe_path)["airframe"], airframe,
+                             r.gravity);
+  control::GainSchedule gains = config::LoadGainsFile(r.gains_path);
+  const std::string hash = Sha256Hex(ResolvedInputText(r.name, r.gravity, airframe, gains));
+  const std::string ns = r.namespace_name.empty() ? "ftc_generated::" + r.name : r.namespace_name;
+  CodegenInput input;
+  try {
+    input = MakeCodegenInput(r.name, ns, r.tool_version, hash, r.gravity, std::move(gains),
+                             airframe);
+    return EmitHeader(input);
+  } catch (const std::invalid_argument& e) {
+    throw io::InputError(r.gains_path, 0, "loops", "", e.what());
+  }
+}
+
+}  // namespace ftc::codegen

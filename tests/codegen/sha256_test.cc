@@ -1,0 +1,56 @@
+// SHA-256 against the FIPS 180-4 example vectors (NIST CSRC "SHA256.pdf", "SHA2_Additional").
+#include "codegen/sha256.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace ftc::codegen {
+namespace {
+
+TEST(Sha256, Fips180OneBlock) {
+  EXPECT_EQ(Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+}
+
+TEST(Sha256, Fips180TwoBlocks) {
+  EXPECT_EQ(Sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+}
+
+TEST(Sha256, EmptyMessage) {
+  EXPECT_EQ(Sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+}
+
+TEST(Sha256, Fips180LongMessage896Bits) {
+  EXPECT_EQ(Sha256Hex("abcdefghbcdefghicdefghijdefghijkefghijklfghijklmghijklmnhijklmnoijklmnopjklmnopq"
+                      "klmnopqrlmnopqrsmnopqrstnopqrstu"),
+            "cf5b16a778af8380036ce59e7b0492370b249b11e8f07a51afac45037afee9d1");
+}
+
+TEST(Sha256, OneMillionAsInPiecesOfEverySize) {
+  const std::string a(1000000, 'a');
+  EXPECT_EQ(Sha256Hex(a), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  Sha256 s;
+  std::size_t done = 0;
+  for (std::size_t piece = 1; done < a.size(); piece = piece % 130 + 1) {
+    const std::size_t n = std::min(piece, a.size() - done);
+    s.Update(std::string_view(a).substr(done, n));
+    done += n;
+  }
+  const auto d = s.Finish();
+  EXPECT_EQ(d[0], 0xcd);
+  EXPECT_EQ(d[31], 0xd0);
+}
+
+TEST(Sha256, PaddingBoundaries) {
+  // 55, 56 and 64 bytes: one block, two blocks for the length, and an exact block.
+  EXPECT_EQ(Sha256Hex(std::string(55, 'a')),
+            "9f4390f8d30c2dd92ec9f095b65e2b9ae9b0a925a5258e241c9f1e910f734318");
+  EXPECT_EQ(Sha256Hex(std::string(56, 'a')),
+            "b35439a4ac6f0948b6d6f9e3c6af0f5f590ce20f1bde7090ef7970686ec6738a");
+  EXPECT_EQ(Sha256Hex(std::string(64, 'a')),
+            "ffe054fe7ae0cb6dc65c3af9b61d5209f439851db43d0ba5997337df154668eb");
+}
+
+}  // namespace
+}  // namespace ftc::codegen
