@@ -13,7 +13,26 @@
 
 namespace ftc::codegen {
 
+namespace {
+
+bool IsIdentifier(const std::string& s) {
+  if (s.empty() || (s[0] >= '0' && s[0] <= '9')) return false;
+  for (char c : s) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 std::string GenerateHeaderFromFiles(const FileCodegenRequest& r) {
+  // The name becomes kName and, by default, a namespace: a C++ identifier.
+  if (!IsIdentifier(r.name)) {
+    throw io::InputError("<command line>", 0, "--name", r.name,
+                         "expected a C++ identifier (letters, digits, '_'), e.g. paper_hexa");
+  }
   const airframe::Airframe airframe = config::LoadAirframeFile(r.airframe_path);
   config::CheckAirframeHover(io::Node::LoadFile(r.airframe_path)["airframe"], airframe,
                              r.gravity);
