@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "synth/io/input_error.h"
+#include "synth/lti/margins.h"
 
 namespace ftc::config {
 namespace {
@@ -176,7 +177,7 @@ Requirement ParseOne(const io::Node& item) {
       const io::Node pm = item["phase_margin_deg"];
       r.phase_margin_deg = pm.AsPositiveDouble();
       if (!(r.phase_margin_deg < 90.0)) pm.Fail("phase_margin_deg must be below 90");
-      const double alpha = goals::DiskSizeForMargins(r.gain_margin_db, r.phase_margin_deg);
+      const double alpha = lti::DiskAlphaForTargets(r.gain_margin_db, r.phase_margin_deg);
       if (!(alpha < 2.0)) item.Fail("margin targets ask for a disk larger than any loop can have");
       break;
     }

@@ -62,7 +62,7 @@ Goal::Goal(const Requirement& requirement, const lti::Interconnection& model,
       // S - I/2: the balanced (skew 0) disk-margin test, alpha_max = 1 / ||S - I/2||_inf.
       plant_.P.D.topLeftCorner(plant_.nz, plant_.nw) -=
           0.5 * Eigen::MatrixXd::Identity(plant_.nz, plant_.nw);
-      spec.scale = DiskSizeForMargins(r.gain_margin_db, r.phase_margin_deg);
+      spec.scale = lti::DiskAlphaForTargets(r.gain_margin_db, r.phase_margin_deg);
       break;
     }
     case GoalType::kGain:

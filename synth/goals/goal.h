@@ -23,6 +23,7 @@
 #include "synth/goals/requirement.h"
 #include "synth/goals/weighted_gain_goal.h"
 #include "synth/lti/interconnect.h"
+#include "synth/lti/margins.h"
 
 namespace ftc::goals {
 

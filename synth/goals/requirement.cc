@@ -29,11 +29,4 @@ double PeakGainForOvershoot(double overshoot_percent) {
   return 1.0 / (2.0 * zeta * std::sqrt(1.0 - zeta * zeta));
 }
 
-double DiskSizeForMargins(double gain_margin_db, double phase_margin_deg) {
-  const double gm = std::pow(10.0, gain_margin_db / 20.0);
-  const double from_gm = 2.0 * (gm - 1.0) / (gm + 1.0);
-  const double from_pm = 2.0 * std::tan(phase_margin_deg * std::numbers::pi / 360.0);
-  return std::max(from_gm, from_pm);
-}
-
 }  // namespace ftc::goals

@@ -65,8 +65,6 @@ struct Requirement {
 // Mp = 1 / (2 zeta sqrt(1 - zeta^2)) for zeta < 1/sqrt(2), else 1.
 double PeakGainForOvershoot(double overshoot_percent);
 
-// Balanced disk size for gain/phase margin targets (Seiler, Packard, Gahinet 2020):
-// alpha = max(2 (GM - 1)/(GM + 1), 2 tan(PM / 2)), GM as a ratio.
-double DiskSizeForMargins(double gain_margin_db, double phase_margin_deg);
+// The disk size for margin targets is lti::DiskAlphaForTargets (synth/lti/margins.h).
 
 }  // namespace ftc::goals

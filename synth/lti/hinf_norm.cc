@@ -57,18 +57,21 @@ void SchurEigenvalues(const Eigen::MatrixXd& T, std::vector<std::complex<double>
   }
 }
 
-// Evaluates w -> sigma_max(G(jw)) with one workspace, counting calls.
+// Evaluates w -> sigma_max(G(j clamp(w, low, high))) with one workspace, counting calls. The
+// clamp restricts every search to the frequency band: outside it the function takes its edge
+// values, so its supremum is the supremum over the band.
 class Gain {
  public:
-  explicit Gain(const FrequencyResponse& fr) : fr_(fr) {}
+  Gain(const FrequencyResponse& fr, double low, double high) : fr_(fr), low_(low), high_(high) {}
   double operator()(double w) {
     ++evaluations_;
-    return fr_.MaxSingularValue(w, ws_);
+    return fr_.MaxSingularValue(std::clamp(w, low_, high_), ws_);
   }
   int evaluations() const { return evaluations_; }
 
  private:
   const FrequencyResponse& fr_;
+  double low_, high_;
   FrequencyResponse::Workspace ws_;
   int evaluations_ = 0;
 };
@@ -299,6 +302,13 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
       << tol << " and " << options.max_iterations;
     throw std::invalid_argument(o.str());
   }
+  const double low = options.frequency_low, high = options.frequency_high;
+  if (!(low >= 0.0) || !std::isfinite(low) || !(high > low)) {
+    std::ostringstream o;
+    o << "HinfNorm: need 0 <= frequency_low < frequency_high, got " << low << " and " << high;
+    throw std::invalid_argument(o.str());
+  }
+  const bool to_infinity = std::isinf(high);
   const Eigen::Index n = sys.A.rows();
   // Static gain: G(s) = D everywhere; the supremum is attained at w = 0 (and everywhere).
   const double sigma_d = MaxSingularValue(Eigen::MatrixXcd(sys.D.cast<std::complex<double>>()));
@@ -327,9 +337,10 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
   }
   if (max_re >= -1000.0 * kEps * max_abs) return {kInf, kNaN, false, 0, true};
 
-  // Step 1: lower bound from D (w = inf), DC and the pole test frequencies.
-  Gain gain(fr);
-  Point best{kInf, sigma_d};
+  // Step 1: lower bound from D (w = inf; only when the band reaches infinity), DC (the low
+  // band edge), the high band edge and the pole test frequencies (clamped into the band).
+  Gain gain(fr, low, high);
+  Point best = to_infinity ? Point{kInf, sigma_d} : Point{high, gain(high)};
   double best_h = 0.0;  // bracket half-width for the local refinement at best.w
   if (const double g0 = gain(0.0); g0 > best.f) best = {0.0, g0};
   for (const auto& p : poles) {
@@ -370,9 +381,10 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
       low_rank.gl *= beta;
       low_rank.qr /= beta;
     }
-    // Step 3: candidate imaginary eigenvalues j w, w > 0.
+    // Step 3: candidate imaginary eigenvalues j w, w > 0, inside the band; the band edges
+    // close the partition (between consecutive points sigma_max - gamma has one sign).
     cand.clear();
-    cand.push_back(0.0);
+    cand.push_back(low);
     double norm1 = 0.0;
     // Squaring costs accuracy for |lambda| << |H|: w is then found to about eps (|H| / w)^2
     // relative. Use it only while that stays below kSquaredRelError at the smallest pole
@@ -399,10 +411,14 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
         }
       }
     }
-    if (cand.size() == 1) {
+    cand.erase(std::remove_if(cand.begin() + 1, cand.end(),
+                              [&](double w) { return !(w > low && w < high); }),
+               cand.end());
+    if (cand.size() == 1 && to_infinity) {
       converged = true;  // no imaginary eigenvalue: sigma_max < gamma for every w
       break;
     }
+    if (!to_infinity) cand.push_back(high);
     std::sort(cand.begin(), cand.end());
     // Step 4: midpoints m_i = (w_i + w_{i+1}) / 2, verified by evaluation.
     Point mid_best{0.0, -1.0};
@@ -425,7 +441,8 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
       break;
     }
   }
-  return {best.f, best.w, true, iterations, converged, gain.evaluations()};
+  const double peak = std::isinf(best.w) ? best.w : std::clamp(best.w, low, high);
+  return {best.f, peak, true, iterations, converged, gain.evaluations()};
 }
 
 }  // namespace ftc::lti

@@ -48,6 +48,8 @@
 // Balancing: the state is scaled by an exact power-of-two similarity (see frequency_response.h)
 // and H(gamma) is balanced the same way before its eigenvalues are computed.
 
+#include <limits>
+
 #include "synth/lti/state_space.h"
 
 namespace ftc::lti {
@@ -64,6 +66,14 @@ struct HinfNormOptions {
   // Squaring finds a frequency w only to about eps (|H| / w)^2 relative, so the dense path is
   // used anyway when eps (|H|_1 / min|lambda(A)|)^2 > 1e-9 (stiff systems).
   bool square_reduced = true;
+  // The frequency band [frequency_low, frequency_high] (rad/s) over which the supremum is
+  // taken (systune's Focus); the default is the whole axis. Every evaluation is clamped into
+  // the band and the band edges join the imaginary-axis crossings in step 4, so the
+  // certificate holds on the band: sup over the band <= (1 + 2 tol) norm. When the band does
+  // not reach infinity, sigma_max(D) is no lower bound and the high edge is evaluated instead.
+  // Need 0 <= frequency_low < frequency_high (frequency_high may be +infinity).
+  double frequency_low = 0.0;
+  double frequency_high = std::numeric_limits<double>::infinity();
 };
 
 struct HinfNormResult {

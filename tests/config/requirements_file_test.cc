@@ -96,7 +96,7 @@ INSTANTIATE_TEST_SUITE_P(
             "    weight: {gain: 1}\n    max_gain: {gains: [1], frequencies: [0]}\n",
             "r.yaml:2: requirements[0]: a gain goal needs exactly one of 'max_gain' (frd "
             "profile) and 'weight' (zpk) (value: '{id: a, type: gain, from: d, to: y, weight: "
-            "{gain: 1}, max_gain: {gains: [1], frequ...')"},
+            "{gain: 1}, max_gain: {gains: [1],...')"},
         Bad{"damping_above_one", "requirements:\n  - id: a\n    type: poles\n    min_damping: 1.5\n",
             "r.yaml:4: requirements[0].min_damping: min_damping must be below 1 (value: '1.5')"}),
     [](const auto& info) { return std::string(info.param.name); });

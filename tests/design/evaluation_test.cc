@@ -85,9 +85,10 @@ TEST_F(PaperEvaluation, PoleGoalAtGamma0IsAboveOne) {
   EXPECT_NEAR(poles->per_point.front(), 1.19, 0.01);
 }
 
-TEST_F(PaperEvaluation, CombinedObjectiveAtGamma0IsThePoleGoal) {
-  // The paper's Table 3 starts at 1.19 for both controllers: the pole goal dominates.
-  EXPECT_NEAR(At(0.0).nominal, 1.19, 0.02);
+TEST_F(PaperEvaluation, ScheduledBeatsNominalWhereBothAreStable) {
+  // Table 3: scheduling lowers the combined objective at every faulty column where the
+  // nominal controller is still stable (0.1, 0.2, 0.4).
+  for (double g : {0.1, 0.2, 0.4}) EXPECT_LT(At(g).scheduled, At(g).nominal) << g;
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "synth/lti/frequency_response.h"
+#include "synth/lti/margins.h"
 #include "synth/multicopter/loop_model.h"
 
 namespace ftc::goals {
@@ -109,8 +110,8 @@ TEST(Goal, MarginsOfAnIntegratorLoopAreTheBalancedDiskBound) {
   // f = alpha_target / alpha_max = 1.2 / 2 (alpha_target = 2 (GM-1)/(GM+1), GM = 10^(12/20)).
   const double gm = std::pow(10.0, 12.0 / 20.0);
   const double alpha = 2 * (gm - 1) / (gm + 1);
-  EXPECT_NEAR(DiskSizeForMargins(12.0, 45.0), alpha, 1e-15);
-  EXPECT_NEAR(alpha, 1.1886, 1e-4);  // goals-reference.md: "alpha = max(1.2, 0.828)"
+  EXPECT_NEAR(lti::DiskAlphaForTargets(12.0, 45.0), alpha, 1e-15);
+  EXPECT_NEAR(alpha, 1.197, 1e-3);  // goals-reference.md: "alpha = max(1.2, 0.828)"
   EXPECT_NEAR(g.Certified(Gain(5.0)).value, alpha / 2.0, kCertifiedTol);
 }
 

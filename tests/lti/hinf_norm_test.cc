@@ -298,5 +298,92 @@ TEST(HinfNorm, RejectsBadOptions) {
                std::invalid_argument);
 }
 
+// Band-limited norms (HinfNormOptions::frequency_low/high, systune's Focus). Reference:
+// |G(jw)| of 1/(s^2 + 2 zeta s + 1) in closed form, 1/sqrt((1 - w^2)^2 + (2 zeta w)^2), which
+// increases up to the resonance sqrt(1 - 2 zeta^2) and decreases after it.
+double SecondOrderGain(double zeta, double w) {
+  return 1.0 / std::sqrt((1 - w * w) * (1 - w * w) + 4 * zeta * zeta * w * w);
+}
+
+TEST(HinfNorm, BandBelowTheResonanceEndsAtItsHighEdge) {
+  HinfNormOptions o;
+  o.frequency_low = 0.0;
+  o.frequency_high = 0.5;
+  const HinfNormResult r = HinfNorm(SecondOrder(0.05, 1.0), o);
+  EXPECT_NEAR(r.norm, SecondOrderGain(0.05, 0.5), kNormRel * r.norm);
+  EXPECT_DOUBLE_EQ(r.peak_frequency, 0.5);
+}
+
+TEST(HinfNorm, BandAboveTheResonanceStartsAtItsLowEdge) {
+  HinfNormOptions o;
+  o.frequency_low = 2.0;
+  const HinfNormResult r = HinfNorm(SecondOrder(0.05, 1.0), o);
+  EXPECT_NEAR(r.norm, SecondOrderGain(0.05, 2.0), kNormRel * r.norm);
+  EXPECT_DOUBLE_EQ(r.peak_frequency, 2.0);
+}
+
+TEST(HinfNorm, BandContainingTheResonanceGivesTheFullNorm) {
+  HinfNormOptions o;
+  o.frequency_low = 0.5;
+  o.frequency_high = 3.0;
+  const StateSpace g = SecondOrder(0.01, 1.0);
+  const HinfNormResult r = HinfNorm(g, o);
+  const HinfNormResult full = HinfNorm(g);
+  EXPECT_NEAR(r.norm, full.norm, kNormRel * full.norm);
+  EXPECT_NEAR(r.peak_frequency, std::sqrt(1 - 2 * 0.01 * 0.01), kFreqRel);
+}
+
+TEST(HinfNorm, BandExcludingADTermSupremum) {
+  // (s + 10)/(s + 1): |G(0)| = 10, |G(inf)| = 1, decreasing in w.
+  // G = 1 + 9/(s + 1). On [3, 30] the sup is at w = 3: sqrt(100 + 9)/sqrt(1 + 9).
+  HinfNormOptions o;
+  o.frequency_low = 3.0;
+  o.frequency_high = 30.0;
+  const StateSpace g = Siso((Eigen::MatrixXd(1, 1) << -1).finished(),
+                            (Eigen::VectorXd(1) << 9).finished(),
+                            (Eigen::RowVectorXd(1) << 1).finished(), 1.0);
+  const HinfNormResult r = HinfNorm(g, o);
+  EXPECT_NEAR(r.norm, std::sqrt(109.0 / 10.0), kNormRel * r.norm);
+  EXPECT_DOUBLE_EQ(r.peak_frequency, 3.0);
+  // Reversed: 1 - 0.9/(s + 1) rises from 0.1 to 1 at infinity; on [0, 2] the sup is at 2,
+  // below sigma(D) = 1, which is then no bound.
+  const StateSpace h = Siso((Eigen::MatrixXd(1, 1) << -1).finished(),
+                            (Eigen::VectorXd(1) << -0.9).finished(),
+                            (Eigen::RowVectorXd(1) << 1).finished(), 1.0);
+  HinfNormOptions o2;
+  o2.frequency_high = 2.0;
+  const HinfNormResult r2 = HinfNorm(h, o2);
+  // |(s + 0.1)/(s + 1)| at w = 2: sqrt(4.01 / 5).
+  EXPECT_NEAR(r2.norm, std::sqrt(4.01 / 5.0), kNormRel * r2.norm);
+  EXPECT_DOUBLE_EQ(r2.peak_frequency, 2.0);
+}
+
+TEST(HinfNorm, RandomSystemsOnABandBoundTheGrid) {
+  for (unsigned seed = 1; seed <= 15; ++seed) {
+    const StateSpace g = RandomStable(4 + static_cast<int>(seed % 7), 2, 2, 100 + seed, seed % 2);
+    HinfNormOptions o;
+    o.frequency_low = 0.3;
+    o.frequency_high = 4.0;
+    const HinfNormResult r = HinfNorm(g, o);
+    const FrequencyResponse fr(g);
+    double grid = 0.0;
+    for (double w : LogSpace(0.3, 4.0, 4001)) grid = std::max(grid, fr.MaxSingularValue(w));
+    EXPECT_GE(r.norm * (1 + kRoundoffRel), grid) << seed;
+    EXPECT_GE(r.peak_frequency, 0.3);
+    EXPECT_LE(r.peak_frequency, 4.0);
+    EXPECT_NEAR(fr.MaxSingularValue(r.peak_frequency), r.norm, kRoundoffRel * 10 * r.norm) << seed;
+  }
+}
+
+TEST(HinfNorm, RejectsABadBand) {
+  HinfNormOptions o;
+  o.frequency_low = 2.0;
+  o.frequency_high = 1.0;
+  EXPECT_THROW(HinfNorm(SecondOrder(0.1, 1.0), o), std::invalid_argument);
+  o.frequency_low = -1.0;
+  o.frequency_high = 1.0;
+  EXPECT_THROW(HinfNorm(SecondOrder(0.1, 1.0), o), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ftc::lti
