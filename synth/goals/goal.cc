@@ -73,6 +73,20 @@ Goal::Goal(const Requirement& requirement, const lti::Interconnection& model,
   gain_.emplace(plant_, std::move(spec), grid);
 }
 
+Goal::Goal(const Requirement& requirement, const GoalPlant& plant, const std::vector<double>& grid)
+    : requirement_(requirement), plant_(plant) {
+  if (requirement_.type == GoalType::kPoles) return;
+  if (requirement_.type != GoalType::kGain) {
+    throw std::invalid_argument("Goal on a plain GoalPlant: only gain and pole goals");
+  }
+  WeightedGainSpec spec;
+  spec.band = requirement_.focus;
+  if (requirement_.weight.nx() > 0 || requirement_.weight.D.size() > 0) {
+    spec.left = Replicate(requirement_.weight, plant_.nz);
+  }
+  gain_.emplace(plant_, std::move(spec), grid);
+}
+
 GoalValue Goal::OnGrid(const Eigen::MatrixXd& K) const {
   if (IsPoleGoal()) {
     const PoleGoalValue p = EvaluatePoleGoal(plant_, requirement_.poles, K, true);

@@ -37,6 +37,10 @@ class Goal {
   // Throws std::invalid_argument when a signal is not in the model or sizes disagree.
   Goal(const Requirement& requirement, const lti::Interconnection& model,
        const ControllerPorts& ports, const std::vector<double>& grid);
+  // A goal on a generalised plant given directly (e.g. a benchmark plant in LFT form): a
+  // weighted-gain goal on its whole w -> z channel (requirement.type kGain, with its weight
+  // and focus) or a pole goal (kPoles). Other types need signal names: std::invalid_argument.
+  Goal(const Requirement& requirement, const GoalPlant& plant, const std::vector<double>& grid);
 
   const Requirement& requirement() const { return requirement_; }
   const GoalPlant& plant() const { return plant_; }
