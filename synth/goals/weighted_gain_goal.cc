@@ -61,6 +61,10 @@ WeightedGainGoal::WeightedGainGoal(GoalPlant plant, WeightedGainSpec spec,
 }
 
 void WeightedGainGoal::AddFrequency(double w) {
+  if (std::isinf(w) && w > 0.0 && std::isinf(spec_.band.high)) {
+    include_infinity_ = true;  // the sup of a biproper closed loop can sit at w -> inf
+    return;
+  }
   if (!std::isfinite(w) || !spec_.band.Contains(w)) return;
   const auto it = std::lower_bound(grid_.begin(), grid_.end(), w);
   if (it != grid_.end() && *it == w) return;
@@ -94,7 +98,9 @@ double WeightedGainGoal::Sigma(const lti::FrequencyResponse& response, double w,
   const int nw = weighted_.nw, nz = weighted_.nz;
   Mat G;
   try {
-    G = response.AtFrequency(w);  // [[T, P12c], [P21c, .]]
+    // [[T, P12c], [P21c, .]]; at w = inf only the feedthrough remains.
+    G = std::isinf(w) ? Mat(response.feedthrough().cast<std::complex<double>>())
+                      : response.AtFrequency(w);
   } catch (const std::invalid_argument&) {
     // jw is a closed-loop pole: the gain is unbounded there.
     if (dK != nullptr) *dK = Eigen::MatrixXd::Zero(weighted_.nu(), weighted_.ny());
@@ -128,23 +134,27 @@ double WeightedGainGoal::Sigma(const lti::FrequencyResponse& response, double w,
 GoalValue WeightedGainGoal::OnGrid(const Eigen::MatrixXd& K) const {
   GoalValue best;
   best.frequency = std::nan("");
-  if (grid_.empty()) {
+  if (grid_.empty() && !include_infinity_) {
     best.dK = Eigen::MatrixXd::Zero(K.rows(), K.cols());
     return best;
   }
   const lti::FrequencyResponse response(ClosedLoopWithSensitivities(K));
   best.value = -1.0;
+  const std::size_t n_points = grid_.size() + (include_infinity_ ? 1 : 0);
+  auto frequency = [&](std::size_t k) {
+    return k < grid_.size() ? grid_[k] : std::numeric_limits<double>::infinity();
+  };
   std::size_t best_k = 0;
-  for (std::size_t k = 0; k < grid_.size(); ++k) {
-    const double s = Sigma(response, grid_[k], K, nullptr);
+  for (std::size_t k = 0; k < n_points; ++k) {
+    const double s = Sigma(response, frequency(k), K, nullptr);
     if (!(s <= best.value)) {  // also takes a NaN, which then propagates
       best.value = s;
       best_k = k;
       if (std::isnan(s)) break;
     }
   }
-  best.frequency = grid_[best_k];
-  Sigma(response, grid_[best_k], K, &best.dK);
+  best.frequency = frequency(best_k);
+  Sigma(response, best.frequency, K, &best.dK);
   return best;
 }
 

@@ -73,7 +73,8 @@ class WeightedGainGoal {
   const WeightedGainSpec& spec() const { return spec_; }
   const std::vector<double>& grid() const { return grid_; }
 
-  // Adds a frequency to the grid (ignored when outside the band or already present).
+  // Adds a frequency to the grid (ignored when outside the band or already present);
+  // w = +infinity (the peak of a biproper loop) is kept apart and evaluated as D_c.
   void AddFrequency(double w);
 
   // Max of (1) over the grid with its gradient (2). Does not test stability.
@@ -97,6 +98,7 @@ class WeightedGainGoal {
   GoalPlant weighted_;  // weights absorbed
   WeightedGainSpec spec_;
   std::vector<double> grid_;
+  bool include_infinity_ = false;
 };
 
 }  // namespace ftc::goals

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <vector>
 
 namespace ftc::tuner {
@@ -236,6 +237,10 @@ InnerResult SolveIpopt(const Epigraph& problem, const Eigen::VectorXd& z0,
   for (int i = 0; i < n; ++i) z[i] = std::clamp(z[i], lower[i], upper[i]);
   const EpigraphEvaluation e0 = tracker.At(z, false);
   z[n] = std::min(kValueCap, e0.worst_soft * 1.01 + 1e-6);
+  // Debian's Ipopt uses the sequential MUMPS, which keeps global state: one Ipopt solve at a
+  // time across threads (parallel starts then wait here; SLSQP runs concurrently).
+  static std::mutex ipopt_mutex;
+  const std::lock_guard<std::mutex> lock(ipopt_mutex);
   Ipopt::SmartPtr<EpigraphTnlp> nlp = new EpigraphTnlp(problem, tracker, z, lower, upper);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);

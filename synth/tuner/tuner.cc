@@ -72,7 +72,11 @@ StartResult RunStart(TuningProblem problem, int index, const Eigen::VectorXd& x0
         const double certified = r.certified.values[p][g];
         if (!std::isfinite(certified)) continue;  // unstable: the stability constraint acts
         const goals::GoalValue grid = goal.OnGrid(K);
-        if (certified - grid.value > options.grid_tolerance * std::max(certified, 1e-12)) {
+        // Refine where the grid misses the certified value, and wherever a hard goal holds on
+        // the grid but not exactly (a hard goal must be met by its certified value).
+        const bool misses = certified - grid.value > options.grid_tolerance * std::max(certified, 1e-12);
+        const bool hard_violated = goal.requirement().hard && certified > 1.0 && grid.value < certified;
+        if (misses || hard_violated) {
           const goals::GoalValue exact = goal.Certified(K);
           goal.AddFrequency(exact.frequency);
           agree = false;

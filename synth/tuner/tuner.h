@@ -9,7 +9,8 @@
 //      2. certify: every goal at every point evaluated exactly (goal.h Certified: exact
 //         H-infinity norms on the goal's band, closed-loop stability included);
 //      3. where certified and grid values differ by more than `grid_tolerance` (relative),
-//         add the certified peak frequency to that goal's grid; if none differs, stop.
+//         or a hard goal is met on the grid but not exactly, add the certified peak frequency
+//         to that goal's grid; if none differs, stop.
 //  keep the best start by: stable at every point, then hard goals <= 1, then the smallest
 //  certified worst soft value; ties go to the lower start index.
 //

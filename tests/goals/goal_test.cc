@@ -10,6 +10,7 @@
 #include "synth/lti/frequency_response.h"
 #include "synth/lti/margins.h"
 #include "synth/multicopter/loop_model.h"
+#include "tests/testing/integrator_loop.h"
 
 namespace ftc::goals {
 namespace {
@@ -19,24 +20,8 @@ using cd = std::complex<double>;
 constexpr double kCertifiedTol = 1e-8;   // exact norm (rel. tol 1e-10) vs dense-grid reference
 constexpr double kGradientTol = 1e-6;    // analytic gradient vs central differences, relative
 
-// A first-order loop: plant 1/s, controller u = k (r - y - n), disturbance d at the plant
-// input, analysis point at u. Closed loop: y = k/(s+k) r + 1/(s+k) d - k/(s+k) n.
-lti::Interconnection IntegratorLoop() {
-  const auto one = Eigen::MatrixXd::Identity(1, 1);
-  std::vector<lti::Block> b;
-  b.push_back(lti::GainBlock("plant_input", one, {"u_c"}, {"u"}));
-  b.push_back(lti::SumBlock("u_d = u + d"));
-  b.push_back(lti::MakeBlock("plant",
-                             lti::StateSpace::Make(Eigen::MatrixXd::Zero(1, 1), one, one,
-                                                   Eigen::MatrixXd::Zero(1, 1)),
-                             {"u_d"}, {"y"}));
-  b.push_back(lti::SumBlock("y_m = y + n"));
-  b.push_back(lti::GainBlock("measure", (Eigen::MatrixXd(1, 2) << 1, -1).finished(), {"r", "y_m"},
-                             {"m"}));
-  return lti::Connect(b, {"r", "d", "n", "u_c"}, {"y", "u", "m"}, {"u"});
-}
-
-const ControllerPorts kPorts{{"u_c"}, {"m"}};
+using testing::IntegratorLoop;
+const ControllerPorts kPorts = testing::kIntegratorLoopPorts;
 
 Eigen::MatrixXd Gain(double k) { return Eigen::MatrixXd::Constant(1, 1, k); }
 

@@ -1,0 +1,142 @@
+// The general tuner on problems with known optima, its gradients, and its determinism.
+#include "synth/tuner/tuner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "synth/lti/frequency_response.h"
+#include "tests/testing/integrator_loop.h"
+
+namespace ftc::tuner {
+namespace {
+
+constexpr double kOptimumTol = 1e-6;   // certified optimum vs closed form, relative
+constexpr double kJacobianTol = 1e-6;  // analytic vs central differences, relative
+
+// Two competing goals on the integrator loop (u = k (r - y)):
+//   f1 = || d -> y ||_inf = || 1/(s+k) || = 1/k            (wants k large)
+//   f2 = c || r -> u ||_inf = c || k s/(s+k) || = c k      (wants k small, sup at w -> inf)
+// max(f1, f2) is minimised at k* = 1/sqrt(c) with value sqrt(c).
+TuningProblem CompetingGoals(double c) {
+  const lti::Interconnection model = testing::IntegratorLoop();
+  goals::Requirement g1;
+  g1.id = "d->y";
+  g1.type = goals::GoalType::kGain;
+  g1.from = {"d"};
+  g1.to = {"y"};
+  goals::Requirement g2 = g1;
+  g2.id = "r->u";
+  g2.from = {"r"};
+  g2.to = {"u"};
+  g2.weight = lti::StateSpace::Gain(Eigen::MatrixXd::Constant(1, 1, c));
+  const std::vector<double> grid = lti::LogSpace(1e-2, 1e3, 40);
+  TuningPoint point;
+  point.goals.emplace_back(g1, model, testing::kIntegratorLoopPorts, grid);
+  point.goals.emplace_back(g2, model, testing::kIntegratorLoopPorts, grid);
+  point.gain.K0 = Eigen::MatrixXd::Zero(1, 1);
+  point.gain.terms.push_back({0, 0, 0, 1.0});  // K = x
+  point.stability_plant = goals::GoalPlant{
+      model.IoTransfer(testing::kIntegratorLoopPorts.controls,
+                       testing::kIntegratorLoopPorts.measurements),
+      0, 0};
+  TuningProblem p;
+  p.num_params = 1;
+  p.initial = Eigen::VectorXd::Constant(1, 0.5);
+  p.lower = Eigen::VectorXd::Constant(1, 1e-3);
+  p.upper = Eigen::VectorXd::Constant(1, 1e3);
+  p.start_scale = Eigen::VectorXd::Constant(1, 1.0);
+  p.points.push_back(std::move(point));
+  return p;
+}
+
+TEST(Tuner, FindsTheKnownOptimumOfTwoCompetingGoals) {
+  for (double c : {0.25, 0.04}) {
+    TunerOptions o;
+    o.random_starts = 2;
+    o.threads = 1;
+    // Refine until grid and certified values agree to 1e-9 (the default 1e-4 would stop with
+    // the w -> inf peak of r -> u approximated by the grid's last point, about 2e-6 low).
+    o.grid_tolerance = 1e-9;
+    const TunerResult r = Tune(CompetingGoals(c), o);
+    EXPECT_TRUE(r.feasible);
+    EXPECT_NEAR(r.x[0], 1.0 / std::sqrt(c), kOptimumTol * 10 / std::sqrt(c)) << c;
+    EXPECT_NEAR(r.certified.worst_soft, std::sqrt(c), kOptimumTol * std::sqrt(c)) << c;
+    // The certified values are the exact norms at the optimum: both goals active.
+    EXPECT_NEAR(r.certified.values[0][0], std::sqrt(c), kOptimumTol * std::sqrt(c));
+    EXPECT_NEAR(r.certified.values[0][1], std::sqrt(c), kOptimumTol * std::sqrt(c));
+  }
+}
+
+TEST(Tuner, HardGoalIsRespected) {
+  // Make f2 hard with c = 0.25: f2 = 0.25 k <= 1 allows k <= 4, and f1 = 1/k is the only
+  // soft goal: the optimum is k = 4, f1 = 0.25, on the hard constraint.
+  TuningProblem p = CompetingGoals(0.25);
+  goals::Requirement hard = p.points[0].goals[1].requirement();
+  hard.hard = true;
+  const lti::Interconnection model = testing::IntegratorLoop();
+  p.points[0].goals[1] = goals::Goal(hard, model, testing::kIntegratorLoopPorts,
+                                     lti::LogSpace(1e-2, 1e3, 40));
+  TunerOptions o;
+  o.random_starts = 1;
+  const TunerResult r = Tune(p, o);
+  EXPECT_TRUE(r.feasible);
+  EXPECT_LE(r.certified.worst_hard, 1.0 + 1e-9);
+  // With the default grid tolerance (1e-4) the optimum is found to that relative accuracy,
+  // from the feasible side of the hard constraint.
+  EXPECT_NEAR(r.x[0], 4.0, 4.0 * o.grid_tolerance);
+  EXPECT_NEAR(r.certified.worst_soft, 0.25, 0.25 * o.grid_tolerance);
+}
+
+TEST(Tuner, EpigraphJacobianMatchesFiniteDifferences) {
+  const TuningProblem p = CompetingGoals(0.25);
+  const Epigraph e(p);
+  Eigen::VectorXd z(2);
+  z << 1.3, 0.7;
+  const EpigraphEvaluation v = e.Evaluate(z, true);
+  for (int j = 0; j < 2; ++j) {
+    Eigen::VectorXd zp = z, zm = z;
+    const double h = 1e-6;
+    zp[j] += h;
+    zm[j] -= h;
+    const Eigen::VectorXd fd = (e.Evaluate(zp, false).c - e.Evaluate(zm, false).c) / (2 * h);
+    for (Eigen::Index i = 0; i < fd.size(); ++i) {
+      EXPECT_NEAR(v.jacobian(i, j), fd[i], kJacobianTol * std::max(1.0, std::abs(fd[i])))
+          << "row " << i << " col " << j;
+    }
+  }
+}
+
+TEST(Tuner, SameBytesForAnyThreadCountAndRun) {
+  TunerOptions o;
+  o.random_starts = 3;
+  o.seed = 7;
+  o.threads = 1;
+  const TunerResult a = Tune(CompetingGoals(0.04), o);
+  o.threads = 2;
+  const TunerResult b = Tune(CompetingGoals(0.04), o);
+  const TunerResult c = Tune(CompetingGoals(0.04), o);
+  ASSERT_EQ(a.x.size(), b.x.size());
+  EXPECT_EQ(std::memcmp(a.x.data(), b.x.data(), sizeof(double) * a.x.size()), 0);
+  EXPECT_EQ(std::memcmp(b.x.data(), c.x.data(), sizeof(double) * b.x.size()), 0);
+  EXPECT_EQ(a.best_start, b.best_start);
+  EXPECT_EQ(a.certified.worst_soft, b.certified.worst_soft);
+}
+
+TEST(Tuner, IpoptReachesTheSameOptimum) {
+  TunerOptions o;
+  o.random_starts = 1;
+  o.inner.solver = Solver::kIpopt;
+  const TunerResult r = Tune(CompetingGoals(0.25), o);
+  EXPECT_NEAR(r.certified.worst_soft, 0.5, 1e-4);
+}
+
+TEST(Tuner, RejectsInconsistentProblems) {
+  TuningProblem p = CompetingGoals(0.25);
+  p.upper.resize(2);
+  EXPECT_THROW(Tune(p, {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ftc::tuner
