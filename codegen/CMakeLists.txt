@@ -9,6 +9,7 @@ add_library(ftc_codegen
   codegen_input.cc
   resolved_input.cc
   header_emitter.cc
+  generate_header.cc
 )
 add_library(ftc::codegen ALIAS ftc_codegen)
 target_include_directories(ftc_codegen PUBLIC ${PROJECT_SOURCE_DIR})

@@ -4,6 +4,11 @@
 # for the other loops (the paper gives no poles for them).
 name: hexa
 requirements: ../requirements/medium_multicopter.yaml
+airframe: airframes/firefly_npnpnp.yaml
+synthesis: {starts: 3, seed: 1}
+output:
+  header: ../generated/hexa.hpp
+  report: ../out/hexa/report.json
 gravity: 9.81
 command_filter_tau: 0
 design_gammas: {from: 0, to: 0.8, count: 17}

@@ -10,6 +10,7 @@
 
 #include "synth/cli/evaluate_command.h"
 #include "synth/cli/lti_command.h"
+#include "synth/cli/sof_command.h"
 #include "synth/cli/synthesize_command.h"
 #include "synth/io/input_error.h"
 
@@ -35,6 +36,8 @@ int main(int argc, char** argv) {
   app.add_option("--threads", synth.threads, "Threads (default: all cores)");
   app.add_option("--solver", synth.solver, "Inner solver: slsqp (default) or ipopt");
   app.add_option("--gains-out", synth.gains_out, "Write the tuned gains (YAML) there");
+  app.add_option("--output-dir", synth.output_dir,
+                 "Write the header and report into this folder instead of the config's paths");
   bool synth_json = false;
   app.add_flag("--json", synth_json, "Print one JSON object instead of tables");
 
@@ -54,6 +57,21 @@ int main(int argc, char** argv) {
       ->required();
   evaluate->add_flag("--json", json, "Print one JSON object instead of text");
 
+  ftc::cli::SofCommandOptions sof;
+  CLI::App* sof_cmd = app.add_subcommand(
+      "sof", "Static-output-feedback (or order-K) H-infinity synthesis on LFT plants (COMPleib)");
+  sof_cmd->add_option("--plants", sof.plants_path, "Plants JSON file, e.g. compleib/plants.json")
+      ->required();
+  sof_cmd->add_option("--plant", sof.plant, "Only the plant of this name");
+  sof_cmd->add_option("--order", sof.order, "Controller order (default 0: static)");
+  sof_cmd->add_flag("--json", sof.json, "Print one JSON list instead of a table");
+  sof_cmd->add_option("--starts", sof.random_starts, "Random starts besides K = 0 (default 4)");
+  sof_cmd->add_option("--seed", sof.seed, "Seed of the random starts (default 1)");
+  sof_cmd->add_option("--threads", sof.threads, "Threads (default: all cores)");
+  sof_cmd->add_option("--solver", sof.solver, "Inner solver: slsqp (default) or ipopt");
+  bool sof_progress = false;
+  sof_cmd->add_flag("--progress", sof_progress, "Progress lines on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -70,6 +88,12 @@ int main(int argc, char** argv) {
   try {
     if (lti->parsed()) {
       std::fputs(ftc::cli::RunLtiCommand(system_path, json).c_str(), stdout);
+      return 0;
+    }
+    if (sof_cmd->parsed()) {
+      sof.quiet = !sof_progress;
+      const ftc::cli::SofOutcome r = ftc::cli::RunSofCommand(sof);
+      std::fputs(r.text.c_str(), stdout);
       return 0;
     }
     if (evaluate->parsed()) {

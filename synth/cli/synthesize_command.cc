@@ -4,8 +4,9 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
+#include "codegen/atomic_write.h"
+#include "codegen/generate_header.h"
 #include "synth/config/design_config.h"
 #include "synth/design/evaluation.h"
 #include "synth/design/synthesis.h"
@@ -34,32 +35,56 @@ std::string GainsYaml(const control::GainSchedule& s, const std::string& config_
   return out;
 }
 
-void WriteAtomically(const std::string& path, const std::string& text) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path tmp = target.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw io::InputError(path, 0, "", "", "cannot write file");
-    out << text;
-    out.flush();
-    if (!out) {
-      std::filesystem::remove(tmp);
-      throw io::InputError(path, 0, "", "", "cannot write file");
+io::Json GainsJson(const control::GainSchedule& s) {
+  io::Json j = io::Json::MakeObject();
+  for (const auto& l : s.loops) {
+    io::Json rows = io::Json::MakeArray();
+    for (const auto& c : l.coefficients) {
+      io::Json row = io::Json::MakeArray();
+      for (Eigen::Index i = 0; i < c.size(); ++i) row.push_back(c[i]);
+      rows.push_back(std::move(row));
     }
+    j[l.loop] = std::move(rows);
   }
+  return j;
+}
+
+// Atomic write (temporary file, then rename); a failure is reported as bad output path.
+void Write(const std::string& path, const std::string& text) {
   std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw io::InputError(path, 0, "", "", "cannot replace file: " + ec.message());
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  try {
+    codegen::WriteFileAtomically(path, text);
+  } catch (const std::exception& ex) {
+    throw io::InputError(path, 0, "", "", std::string("cannot write: ") + ex.what());
   }
 }
 
 }  // namespace
 
 SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o) {
-  const config::DesignConfig config = config::LoadDesignConfig(o.config_path);
+  config::DesignConfig config = config::LoadDesignConfig(o.config_path);
+  if (!o.output_dir.empty()) {
+    const std::filesystem::path dir(o.output_dir);
+    if (!config.header_path.empty()) {
+      config.header_path = (dir / std::filesystem::path(config.header_path).filename()).string();
+    }
+    if (!config.report_path.empty()) {
+      config.report_path = (dir / std::filesystem::path(config.report_path).filename()).string();
+    }
+  }
+  if (!config.header_path.empty() && !config.has_airframe) {
+    throw io::InputError(config.file, 1, "airframe", "",
+                         "output.header needs an airframe (missing key)");
+  }
+  if (!codegen::IsIdentifier(config.name)) {
+    throw io::InputError(config.file, 1, "name", config.name,
+                         "expected a C++ identifier (it names the header's namespace)");
+  }
   tuner::TunerOptions t;
+  t.random_starts = config.starts;
+  t.seed = config.seed;
   if (o.random_starts >= 0) t.random_starts = o.random_starts;
   if (o.seed >= 0) t.seed = static_cast<std::uint64_t>(o.seed);
   t.threads = o.threads;
@@ -88,7 +113,31 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o) {
     out.text += fmt::format("synthesis {} in {:.2f} s\n", s.feasible ? "feasible" : "INFEASIBLE",
                             s.seconds);
   }
-  if (!o.gains_out.empty()) WriteAtomically(o.gains_out, GainsYaml(s.schedule, config.name));
+  // Files are written only for a feasible design (stable at every design point, hard goals
+  // met): never a header with gains that fail the stability check. Each write is atomic.
+  if (s.feasible) {
+    if (!o.gains_out.empty()) Write(o.gains_out, GainsYaml(s.schedule, config.name));
+    if (!config.header_path.empty()) {
+      std::string header;
+      try {
+        header = codegen::GenerateHeader(config.name, "", config.gravity, config.airframe,
+                                         s.schedule, FTC_VERSION_STRING);
+      } catch (const std::invalid_argument& e) {
+        throw io::InputError(config.file, 0, "", "", std::string("cannot generate the header: ") + e.what());
+      }
+      Write(config.header_path, header);
+      out.text += "wrote " + config.header_path + "\n";
+    }
+    if (!config.report_path.empty()) {
+      io::Json j = report::EvaluationJson(e);
+      j["feasible"] = s.feasible;
+      j["gains"] = GainsJson(s.schedule);
+      Write(config.report_path, j.Dump(2) + "\n");
+      out.text += "wrote " + config.report_path + "\n";
+    }
+  } else {
+    out.text += "no files written: the design is not feasible\n";
+  }
   return out;
 }
 

@@ -15,6 +15,7 @@ struct SynthesizeOptions {
   int threads = 0;
   std::string solver = "slsqp";
   std::string gains_out;       // when set, the tuned gains are written there (YAML, atomic)
+  std::string output_dir;      // when set, the header and report go there (same file names)
 };
 
 struct SynthesizeOutcome {

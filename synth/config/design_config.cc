@@ -4,6 +4,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "synth/config/airframe_file.h"
 #include "synth/io/input_error.h"
 #include "synth/lti/pole_placement.h"
 
@@ -119,7 +120,8 @@ Eigen::RowVectorXd NominalGainsFromPoles(multicopter::LoopKind kind, double grav
 DesignConfig LoadDesignConfig(const std::string& path) {
   const io::Node root = io::Node::LoadFile(path);
   root.ExpectOnlyKeys({"name", "description", "requirements", "gravity", "command_filter_tau",
-                       "design_gammas", "table_gammas", "loops"});
+                       "design_gammas", "table_gammas", "loops", "airframe", "synthesis",
+                       "output"});
   DesignConfig c;
   c.file = path;
   c.name = root["name"].AsString();
@@ -134,6 +136,35 @@ DesignConfig LoadDesignConfig(const std::string& path) {
   c.table_gammas = {0.0, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1.0};
   if (const auto t = root.Optional("table_gammas")) c.table_gammas = GammaList(*t, true);
 
+  if (const auto a = root.Optional("airframe")) {
+    c.airframe = ParseAirframe(*a);
+    CheckAirframeHover(*a, c.airframe, c.gravity);
+    c.has_airframe = true;
+  }
+  if (const auto s = root.Optional("synthesis")) {
+    s->ExpectOnlyKeys({"starts", "seed"});
+    if (const auto st = s->Optional("starts")) {
+      const long v = st->AsInt();
+      if (v < 0 || v > 1000) st->Fail("starts must be between 0 and 1000");
+      c.starts = static_cast<int>(v);
+    }
+    if (const auto sd = s->Optional("seed")) {
+      const long v = sd->AsInt();
+      if (v < 0) sd->Fail("seed must not be negative");
+      c.seed = static_cast<std::uint64_t>(v);
+    }
+  }
+  if (const auto o = root.Optional("output")) {
+    o->ExpectOnlyKeys({"header", "report"});
+    auto resolve = [&](const char* key) {
+      const io::Node n = (*o)[key];
+      const std::string rel = n.AsString();
+      if (rel.empty()) n.Fail("empty path");
+      return (base / rel).lexically_normal().string();
+    };
+    if (o->Has("header")) c.header_path = resolve("header");
+    if (o->Has("report")) c.report_path = resolve("report");
+  }
   const io::Node loops = root["loops"];
   if (!loops.IsSequence() || loops.size() == 0) loops.Fail("expected a non-empty list of loops");
   std::set<std::string> names;

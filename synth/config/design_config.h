@@ -8,6 +8,12 @@
 //   command_filter_tau: 0                 # optional (s); 0 = no command filter in the models
 //   design_gammas: {from: 0, to: 0.8, count: 17}   # or a list; each in [0, 1)
 //   table_gammas: [0, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1]  # optional: Table 3 columns, in [0, 1]
+//   airframe: airframes/firefly_npnpnp.yaml   # optional for `evaluate`, needed for a header:
+//                                         # a file (relative to this one) or an inline mapping
+//   synthesis: {starts: 3, seed: 1}       # optional tuner options
+//   output:                               # optional; paths relative to this file
+//     header: ../generated/hexa.hpp       #   the generated C++ header
+//     report: ../out/hexa/report.json     #   the JSON report
 //   loops:
 //     - name: x_pitch                     # x_pitch | y_roll | z | psi
 //       degree: 2                         # K(gamma) = sum_{j<=degree} K_j gamma^j
@@ -21,10 +27,12 @@
 // plant (the paper, section 3.1). Every problem is an io::InputError with file, line and key.
 
 #include <Eigen/Dense>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "synth/airframe/airframe.h"
 #include "synth/config/requirements_file.h"
 #include "synth/multicopter/loop_model.h"
 
@@ -54,6 +62,12 @@ struct DesignConfig {
   std::vector<double> design_gammas;
   std::vector<double> table_gammas;
   std::vector<LoopConfig> loops;
+  bool has_airframe = false;
+  airframe::Airframe airframe;
+  int starts = 3;               // random starts per loop
+  std::uint64_t seed = 1;
+  std::string header_path;      // resolved; empty: no header
+  std::string report_path;      // resolved; empty: no report file
 
   multicopter::LoopModelOptions ModelOptions() const { return {gravity, command_filter_tau}; }
 };

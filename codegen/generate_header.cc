@@ -1,0 +1,30 @@
+#include "codegen/generate_header.h"
+
+#include "codegen/codegen_input.h"
+#include "codegen/header_emitter.h"
+#include "codegen/resolved_input.h"
+#include "codegen/sha256.h"
+
+namespace ftc::codegen {
+
+bool IsIdentifier(const std::string& s) {
+  if (s.empty() || (s[0] >= '0' && s[0] <= '9')) return false;
+  for (char c : s) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+std::string GenerateHeader(const std::string& name, const std::string& namespace_name,
+                           double gravity, const airframe::Airframe& airframe,
+                           control::GainSchedule gains, const std::string& tool_version) {
+  const std::string hash = Sha256Hex(ResolvedInputText(name, gravity, airframe, gains));
+  const std::string ns = namespace_name.empty() ? "ftc_generated::" + name : namespace_name;
+  const CodegenInput input =
+      MakeCodegenInput(name, ns, tool_version, hash, gravity, std::move(gains), airframe);
+  return EmitHeader(input);
+}
+
+}  // namespace ftc::codegen

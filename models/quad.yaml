@@ -1,0 +1,34 @@
+# A Hummingbird-like "+" quadcopter (the paper's case 3). Same loops and requirements as
+# hexa.yaml: the controller is universal (normalised virtual inputs), only the airframe differs.
+name: quad
+requirements: ../requirements/medium_multicopter.yaml
+airframe: airframes/hummingbird_plus.yaml
+synthesis: {starts: 3, seed: 1}
+output:
+  header: ../generated/quad.hpp
+  report: ../out/quad/report.json
+gravity: 9.81
+command_filter_tau: 0
+design_gammas: {from: 0, to: 0.8, count: 17}
+table_gammas: [0, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1]
+loops:
+  - name: x_pitch
+    degree: 2
+    fixed:
+      - power: 0
+        nominal_poles: [-2.5, [-2.25, 3.85], [-2.25, -3.85], [-1.45, 1.65], [-1.45, -1.65]]
+  - name: y_roll
+    degree: 1
+    fixed:
+      - power: 0
+        gains: [-27.6, -15.4, 51.0, 9.3, -21.4]
+  - name: z
+    degree: 1
+    fixed:
+      - power: 0
+        gains: [9.6, 4.4, 8.0]
+  - name: psi
+    degree: 1
+    fixed:
+      - power: 0
+        gains: [5.1, 3.2, 3.2]

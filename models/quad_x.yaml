@@ -1,0 +1,33 @@
+# An "x" quadcopter. Same loops and requirements as hexa.yaml.
+name: quad_x
+requirements: ../requirements/medium_multicopter.yaml
+airframe: airframes/quad_x.yaml
+synthesis: {starts: 3, seed: 1}
+output:
+  header: ../generated/quad_x.hpp
+  report: ../out/quad_x/report.json
+gravity: 9.81
+command_filter_tau: 0
+design_gammas: {from: 0, to: 0.8, count: 17}
+table_gammas: [0, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1]
+loops:
+  - name: x_pitch
+    degree: 2
+    fixed:
+      - power: 0
+        nominal_poles: [-2.5, [-2.25, 3.85], [-2.25, -3.85], [-1.45, 1.65], [-1.45, -1.65]]
+  - name: y_roll
+    degree: 1
+    fixed:
+      - power: 0
+        gains: [-27.6, -15.4, 51.0, 9.3, -21.4]
+  - name: z
+    degree: 1
+    fixed:
+      - power: 0
+        gains: [9.6, 4.4, 8.0]
+  - name: psi
+    degree: 1
+    fixed:
+      - power: 0
+        gains: [5.1, 3.2, 3.2]

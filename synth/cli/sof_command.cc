@@ -1,0 +1,121 @@
+#include "synth/cli/sof_command.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "synth/benchmark/lft_plant.h"
+#include "synth/benchmark/sof.h"
+#include "synth/io/input_error.h"
+#include "synth/io/json.h"
+
+namespace ftc::cli {
+namespace {
+
+constexpr const char* kCommandLine = "<command line>";
+
+io::Json MatrixJson(const Eigen::MatrixXd& M) {
+  io::Json rows = io::Json::MakeArray();
+  for (Eigen::Index r = 0; r < M.rows(); ++r) {
+    io::Json row = io::Json::MakeArray();
+    for (Eigen::Index c = 0; c < M.cols(); ++c) row.push_back(M(r, c));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::string MatrixText(const Eigen::MatrixXd& M) {
+  std::string out = "[";
+  for (Eigen::Index r = 0; r < M.rows(); ++r) {
+    out += r == 0 ? "[" : "; [";
+    for (Eigen::Index c = 0; c < M.cols(); ++c) {
+      out += fmt::format("{}{}", c == 0 ? "" : ", ", io::FormatDouble(M(r, c)));
+    }
+    out += "]";
+  }
+  return out + "]";
+}
+
+}  // namespace
+
+SofOutcome RunSofCommand(const SofCommandOptions& o) {
+  benchmark::SofOptions options;
+  if (o.order < 0) {
+    throw io::InputError(kCommandLine, 0, "--order", std::to_string(o.order), "must be >= 0");
+  }
+  options.order = o.order;
+  if (o.random_starts >= 0) options.random_starts = o.random_starts;
+  if (o.seed >= 0) options.seed = static_cast<std::uint64_t>(o.seed);
+  if (o.threads < 0) {
+    throw io::InputError(kCommandLine, 0, "--threads", std::to_string(o.threads), "must be >= 0");
+  }
+  options.threads = o.threads;
+  if (o.solver == "slsqp") {
+    options.inner.solver = tuner::Solver::kSlsqp;
+  } else if (o.solver == "ipopt") {
+    options.inner.solver = tuner::Solver::kIpopt;
+  } else {
+    throw io::InputError(kCommandLine, 0, "--solver", o.solver, "expected slsqp or ipopt");
+  }
+  if (!o.quiet) options.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+
+  std::vector<benchmark::LftPlant> plants = benchmark::LoadPlantsFile(o.plants_path);
+  if (!o.plant.empty()) {
+    std::vector<benchmark::LftPlant> chosen;
+    for (auto& p : plants) {
+      if (p.name == o.plant) chosen.push_back(std::move(p));
+    }
+    if (chosen.empty()) {
+      throw io::InputError(o.plants_path, 0, "--plant", o.plant, "no plant of that name in the file");
+    }
+    plants = std::move(chosen);
+  }
+
+  SofOutcome out;
+  out.all_stable = true;
+  io::Json list = io::Json::MakeArray();
+  std::string text;
+  if (!o.json) {
+    text += fmt::format("{:<8} {:>3} {:>5} {:>14} {:>9}  {}\n", "plant", "nx", "order", "norm",
+                        "seconds", "K");
+  }
+  double total = 0.0;
+  for (const auto& plant : plants) {
+    const benchmark::SofResult r = benchmark::SolveSof(plant, options);
+    out.all_stable = out.all_stable && r.stable;
+    total += r.seconds;
+    if (o.json) {
+      io::Json item = io::Json::MakeObject();
+      item["name"] = plant.name;
+      item["nx"] = plant.nx();
+      item["order"] = o.order;
+      item["norm"] = r.norm;
+      item["seconds"] = r.seconds;
+      item["K"] = MatrixJson(r.K);
+      if (o.order > 0) {
+        io::Json c = io::Json::MakeObject();
+        c["A"] = MatrixJson(r.controller.A);
+        c["B"] = MatrixJson(r.controller.B);
+        c["C"] = MatrixJson(r.controller.C);
+        c["D"] = MatrixJson(r.controller.D);
+        item["controller"] = std::move(c);
+      }
+      list.push_back(std::move(item));
+    } else {
+      text += fmt::format("{:<8} {:>3} {:>5} {:>14} {:>9.3f}  {}\n", plant.name, plant.nx(),
+                          o.order, std::isinf(r.norm) ? std::string("inf (unstable)")
+                                                      : fmt::format("{:.8g}", r.norm),
+                          r.seconds, MatrixText(r.K));
+    }
+  }
+  if (o.json) {
+    out.text = list.Dump(2) + "\n";
+  } else {
+    text += fmt::format("total {:.3f} s for {} plant(s)\n", total, plants.size());
+    out.text = std::move(text);
+  }
+  return out;
+}
+
+}  // namespace ftc::cli

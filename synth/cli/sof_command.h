@@ -1,0 +1,37 @@
+#pragma once
+// `ftcsynth sof --plants FILE [--plant NAME] [--order K] [--json] [--starts N] [--seed S]
+// [--threads T] [--solver slsqp|ipopt] [--quiet]`: static-output-feedback (order 0) or
+// order-K H-infinity synthesis (synth/benchmark/sof.h) on every plant of a plants JSON file
+// (synth/benchmark/lft_plant.h, the COMPleib export format), or on the one named.
+//
+// Text output: one line per plant with the re-certified norm ||lft(P, K)||_inf, the wall
+// seconds and the gain; with --json one list
+//   [{"name": "AC2", "nx": 5, "order": 0, "norm": 0.1115, "seconds": 0.05, "K": [[...]]}, ...]
+// (an unstable result has "norm": "inf"; order > 0 adds "controller": {A, B, C, D}).
+// A bad file, an unknown plant or a bad option value is an io::InputError (exit 2).
+
+#include <cstdint>
+#include <string>
+
+namespace ftc::cli {
+
+struct SofCommandOptions {
+  std::string plants_path;
+  std::string plant;          // empty: every plant
+  int order = 0;
+  bool json = false;
+  bool quiet = true;          // progress on stderr when false
+  int random_starts = -1;     // < 0: the default of benchmark::SofOptions
+  long long seed = -1;        // < 0: the default
+  int threads = 0;
+  std::string solver = "slsqp";
+};
+
+struct SofOutcome {
+  std::string text;           // what to print on stdout
+  bool all_stable = false;    // every plant got a stabilising controller
+};
+
+SofOutcome RunSofCommand(const SofCommandOptions& options);
+
+}  // namespace ftc::cli
