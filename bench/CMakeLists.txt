@@ -12,3 +12,7 @@ if(FTC_BENCH_SLICOT)
   endif()
 endif()
 add_subdirectory(runtime)
+
+add_executable(bench_synthesis synthesis_bench.cc)
+target_link_libraries(bench_synthesis PRIVATE ftc::design ftc::config benchmark::benchmark ftc_warnings)
+target_compile_definitions(bench_synthesis PRIVATE FTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,7 +2,7 @@
 //
 // The airframe header of config 'hexa_nnppnp' for the ftc runtime: the shape of
 // runtime/include/ftc/airframe_contract.h. Resolved-input SHA-256:
-//   384bca7bb8408f0ed11de6d5f948f34a1ff2cf1abe80a6986e57aed9a0d7abeb
+//   6b5a584a6d2c243145b94b30261066c867aa513b17be955af8b972624201fb94
 // No timestamp: the same input gives the same bytes. Numbers are shortest round-trip.
 #pragma once
 
@@ -11,7 +11,7 @@ namespace hexa_nnppnp {
 
 struct Airframe {
   static constexpr char kName[] = "hexa_nnppnp";
-  static constexpr char kSourceHash[] = "384bca7bb8408f0ed11de6d5f948f34a1ff2cf1abe80a6986e57aed9a0d7abeb";
+  static constexpr char kSourceHash[] = "6b5a584a6d2c243145b94b30261066c867aa513b17be955af8b972624201fb94";
   // --- rigid body (eqs. 6-7: Upsilon_0 = diag(kMass, kInertia)) ---
   static constexpr int kNumRotors = 6;
   static constexpr double kMass = 1.56779;  // kg
@@ -109,23 +109,23 @@ struct Airframe {
   static constexpr int kXPitchDegree = 2;  // columns: Kx Kxdot Ktheta Kq Kix, scheduled by gamma_M
   static constexpr double kXPitchGains[kXPitchDegree + 1][5] = {
       {30.009441896024256, 17.714475025484106, 56.2599999999998, 9.899999999999974, 24.45084734964305},
-      {-11.319435913386386, 2.8951120883654755, 22.740920743403393, 12.037458969671318, -15.726688876563026},
-      {-8.436347016491498, -4.208120585913671, 18.59853839289805, 11.789474245282852, -10.315199049433454},
+      {-3.174491792158125, 5.8880836766959455, 41.661589258069014, 12.032802623365436, -11.11525331999595},
+      {7.492693076946734, 15.481081789211036, 59.765485994024885, 22.602255948892594, -7.175396860013248},
   };
   static constexpr int kYRollDegree = 1;  // columns: Ky Kydot Kphi Kp Kiy, scheduled by gamma_L
   static constexpr double kYRollGains[kYRollDegree + 1][5] = {
       {-27.6, -15.4, 51.0, 9.3, -21.4},
-      {-1.7359302044392104, -16.44066648217793, 79.75766549164513, 27.87856384277015, 8.737458629530591},
+      {-0.8336942263904193, -17.40407636005285, 83.55933280613827, 31.86795022279931, 15.34950815302414},
   };
   static constexpr int kZDegree = 1;  // columns: Kz Kzdot Kiz, scheduled by gamma_T
   static constexpr double kZGains[kZDegree + 1][3] = {
       {9.6, 4.4, 8.0},
-      {18.01564605574501, 15.425294458219632, 5.176481260098701},
+      {15.387557589918172, 13.970936997128367, 4.005419825944405},
   };
   static constexpr int kPsiDegree = 1;  // columns: Kpsi Kr Kipsi, scheduled by gamma_N
   static constexpr double kPsiGains[kPsiDegree + 1][3] = {
       {5.1, 3.2, 3.2},
-      {109.96747375069407, 61.575739135893194, 52.803524918181814},
+      {94.23842287112177, 53.42308683895036, 45.2168872685499},
   };
   // --- MRAC adaptation (eq. 23 corrected, mrac.h): diag(Gamma), projection bound ---
   static constexpr double kMracGamma[4] = {10.0, 1.0, 1.0, 10.0};

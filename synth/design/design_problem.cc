@@ -4,7 +4,7 @@
 
 namespace ftc::design {
 
-std::vector<double> DefaultFrequencyGrid() { return lti::LogSpace(1e-3, 1e4, 211); }
+std::vector<double> DefaultFrequencyGrid() { return lti::LogSpace(1e-3, 1e4, 71); }
 
 DesignPoint BuildDesignPoint(const LoopDesign& design, double gamma,
                              const std::vector<double>& grid) {

@@ -1,0 +1,59 @@
+// Wall time of the paper's full synthesis (4 loops, all goals, default starts) and how it
+// grows with the number of design models and with the frequency grid. Run:
+//   build/bench/bench_synthesis --benchmark_min_time=1x
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "synth/config/design_config.h"
+#include "synth/design/synthesis.h"
+#include "synth/lti/frequency_response.h"
+
+namespace {
+
+const std::string kConfig = std::string(FTC_SOURCE_DIR) + "/models/hexa.yaml";
+
+// The paper's problem with `models` design points in [0, 0.8] and `points` grid frequencies.
+void BM_PaperSynthesis(benchmark::State& state) {
+  ftc::config::DesignConfig config = ftc::config::LoadDesignConfig(kConfig);
+  const int models = static_cast<int>(state.range(0));
+  config.design_gammas.clear();
+  for (int k = 0; k < models; ++k) config.design_gammas.push_back(0.8 * k / (models - 1));
+  ftc::tuner::TunerOptions options;
+  options.random_starts = config.starts;
+  options.seed = config.seed;
+  double worst = 0.0;
+  for (auto _ : state) {
+    const ftc::design::SynthesisResult r = ftc::design::Synthesize(config, options);
+    worst = 0.0;
+    for (const auto& l : r.loops) worst = std::max(worst, l.result.certified.worst_soft);
+    benchmark::DoNotOptimize(worst);
+  }
+  state.counters["models"] = models;
+  state.counters["worst_soft"] = worst;
+}
+BENCHMARK(BM_PaperSynthesis)->Arg(17)->Arg(33)->Arg(65)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One loop (x-pitch) with a denser or sparser starting grid.
+void BM_XPitchGrid(benchmark::State& state) {
+  ftc::config::DesignConfig config = ftc::config::LoadDesignConfig(kConfig);
+  config.loops.resize(1);
+  const int points = static_cast<int>(state.range(0));
+  ftc::tuner::TunerOptions options;
+  options.random_starts = config.starts;
+  double worst = 0.0;
+  for (auto _ : state) {
+    const ftc::design::LoopDesign d = ftc::design::BuildLoopDesign(
+        config, config.loops[0], ftc::lti::LogSpace(1e-3, 1e4, points));
+    const ftc::tuner::TunerResult r = ftc::tuner::Tune(ftc::design::MakeTuningProblem(d), options);
+    worst = r.certified.worst_soft;
+    benchmark::DoNotOptimize(worst);
+  }
+  state.counters["grid_points"] = points;
+  state.counters["worst_soft"] = worst;
+}
+BENCHMARK(BM_XPitchGrid)->Arg(36)->Arg(71)->Arg(141)->Arg(281)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
