@@ -14,3 +14,7 @@ foreach(config hexa hexa_nnppnp quad quad_x octo)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake)
   set_tests_properties(generated_${config}_up_to_date PROPERTIES TIMEOUT 600)
 endforeach()
+
+ftc_add_test(cli_evaluate_test SOURCES evaluate_test.cc LIBS yaml-cpp)
+target_compile_definitions(cli_evaluate_test PRIVATE FTCSYNTH_EXE="$<TARGET_FILE:ftcsynth>")
+add_dependencies(cli_evaluate_test ftcsynth)
