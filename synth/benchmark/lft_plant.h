@@ -1,0 +1,51 @@
+#pragma once
+// A benchmark plant in LFT form, as COMPleib (F. Leibfritz, "COMPleib: COnstraint
+// Matrix-optimization Problem library", 2004) states it:
+//
+//   dx = A x + B1 w + B2 u
+//   z  = C1 x + D11 w + D12 u
+//   y  = C2 x + D21 w              (D22 = 0)
+//
+// and the loader of the plants JSON format (../shared/compleib/README.md): a list of objects
+// {name, nx, nw, nu, nz, ny, A, B1, B2, C1, C2, D11, D12, D21}, every matrix a list of rows
+// (always 2-D). The sizes are checked against the matrices; any mismatch, missing key,
+// unknown key, non-finite number or duplicate name is an io::InputError naming the file, the
+// line and the key.
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "synth/goals/goal_plant.h"
+#include "synth/io/yaml_node.h"
+#include "synth/lti/state_space.h"
+
+namespace ftc::benchmark {
+
+struct LftPlant {
+  std::string name;
+  Eigen::MatrixXd A, B1, B2, C1, C2, D11, D12, D21;
+
+  int nx() const { return static_cast<int>(A.rows()); }
+  int nw() const { return static_cast<int>(B1.cols()); }
+  int nu() const { return static_cast<int>(B2.cols()); }
+  int nz() const { return static_cast<int>(C1.rows()); }
+  int ny() const { return static_cast<int>(C2.rows()); }
+
+  // P = [A, [B1 B2]; [C1; C2], [D11 D12; D21 0]]: inputs [w; u], outputs [z; y].
+  lti::StateSpace ToStateSpace() const;
+  goals::GoalPlant ToGoalPlant() const { return goals::GoalPlant{ToStateSpace(), nw(), nz()}; }
+  // The closed loop w -> z under u = K y (K: nu x ny):
+  // (A + B2 K C2, B1 + B2 K D21, C1 + D12 K C2, D11 + D12 K D21).
+  lti::StateSpace CloseLoop(const Eigen::MatrixXd& K) const;
+};
+
+// One plant object (keys as above; nx..ny are checked against the matrices).
+LftPlant ParsePlant(const io::Node& node);
+// A list of plant objects. Throws io::InputError on any error (also an empty list and
+// duplicate names).
+std::vector<LftPlant> ParsePlants(const io::Node& root);
+std::vector<LftPlant> LoadPlantsFile(const std::string& path);
+std::vector<LftPlant> LoadPlantsString(const std::string& text, const std::string& name);
+
+}  // namespace ftc::benchmark

@@ -1,0 +1,275 @@
+#include "synth/benchmark/sof.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <random>
+#include <stdexcept>
+#include <thread>
+
+#include "synth/goals/goal.h"
+#include "synth/goals/pole_goal.h"
+#include "synth/lti/frequency_response.h"
+#include "synth/lti/hinf_norm.h"
+#include "synth/lti/poles.h"
+#include "synth/tuner/tuner.h"
+
+namespace ftc::benchmark {
+namespace {
+
+Eigen::MatrixXd Unvec(const Eigen::VectorXd& x, int rows, int cols) {
+  return Eigen::Map<const Eigen::MatrixXd>(x.data(), rows, cols);
+}
+
+Eigen::VectorXd Vec(const Eigen::MatrixXd& K) {
+  return Eigen::Map<const Eigen::VectorXd>(K.data(), K.size());
+}
+
+struct AbscissaAt {
+  double value;
+  Eigen::VectorXd gradient;
+};
+
+AbscissaAt Abscissa(const goals::GoalPlant& plant, const Eigen::VectorXd& x, int nu, int ny) {
+  const goals::SpectralAbscissaValue a =
+      goals::ClosedLoopSpectralAbscissa(plant, Unvec(x, nu, ny), true);
+  AbscissaAt r{a.value, Vec(a.dK)};
+  if (r.gradient.size() != x.size()) r.gradient = Eigen::VectorXd::Zero(x.size());
+  return r;
+}
+
+// Phase 1: BFGS with a weak-Wolfe bracketing line search on the (nonsmooth) spectral
+// abscissa (Lewis and Overton 2013, the method of HIFOO's stabilisation phase). Stops at
+// alpha <= target, when no step makes progress, or after max_iterations; returns the best
+// point seen, clamped to the bounds.
+Eigen::VectorXd Stabilise(const goals::GoalPlant& plant, Eigen::VectorXd x, int nu, int ny,
+                          double target, double bound, int max_iterations = 300) {
+  const int n = static_cast<int>(x.size());
+  AbscissaAt f = Abscissa(plant, x, nu, ny);
+  Eigen::VectorXd best = x;
+  double best_value = f.value;
+  Eigen::MatrixXd H = Eigen::MatrixXd::Identity(n, n);
+  constexpr double c1 = 1e-4, c2 = 0.5;
+  for (int it = 0; it < max_iterations && f.value > target; ++it) {
+    if (!f.gradient.allFinite() || f.gradient.norm() == 0.0) break;
+    Eigen::VectorXd d = -H * f.gradient;
+    double slope = f.gradient.dot(d);
+    if (!(slope < 0.0)) {  // H lost positive definiteness numerically: restart
+      H.setIdentity();
+      d = -f.gradient;
+      slope = -f.gradient.squaredNorm();
+    }
+    double lo = 0.0, hi = std::numeric_limits<double>::infinity(), t = 1.0;
+    bool accepted = false;
+    Eigen::VectorXd xn;
+    AbscissaAt fn{};
+    for (int ls = 0; ls < 40; ++ls) {
+      xn = x + t * d;
+      fn = Abscissa(plant, xn, nu, ny);
+      if (!(fn.value <= f.value + c1 * t * slope)) {
+        hi = t;
+      } else if (fn.gradient.dot(d) < c2 * slope) {
+        lo = t;
+      } else {
+        accepted = true;
+        break;
+      }
+      t = std::isinf(hi) ? 2.0 * lo : 0.5 * (lo + hi);
+      if (std::isinf(hi) && t == 0.0) t = 1.0;
+    }
+    if (fn.value < best_value) {
+      best_value = fn.value;
+      best = xn;
+    }
+    if (!accepted && !(fn.value < f.value)) break;  // no progress along d
+    const Eigen::VectorXd s = xn - x, y = fn.gradient - f.gradient;
+    const double sy = s.dot(y);
+    if (sy > 0.0) {
+      if (it == 0) H *= sy / y.squaredNorm();
+      const double rho = 1.0 / sy;
+      const Eigen::MatrixXd V = Eigen::MatrixXd::Identity(n, n) - rho * s * y.transpose();
+      H = V * H * V.transpose() + rho * s * s.transpose();
+    }
+    x = xn;
+    f = fn;
+  }
+  for (int i = 0; i < n; ++i) best[i] = std::clamp(best[i], -bound, bound);
+  return best;
+}
+
+// Better start: stable first, then smaller certified value; ties keep the lower index.
+bool Better(const tuner::TunerResult& a, const tuner::TunerResult& b) {
+  if (a.certified.stable != b.certified.stable) return a.certified.stable;
+  return a.certified.worst_soft < b.certified.worst_soft;
+}
+
+}  // namespace
+
+LftPlant AugmentForOrder(const LftPlant& p, int k) {
+  if (k < 0) throw std::invalid_argument("AugmentForOrder: order must be >= 0");
+  if (k == 0) return p;
+  const int nx = p.nx(), nw = p.nw(), nu = p.nu(), nz = p.nz(), ny = p.ny();
+  LftPlant a;
+  a.name = p.name;
+  a.A = Eigen::MatrixXd::Zero(nx + k, nx + k);
+  a.A.topLeftCorner(nx, nx) = p.A;
+  a.B1 = Eigen::MatrixXd::Zero(nx + k, nw);
+  a.B1.topRows(nx) = p.B1;
+  a.B2 = Eigen::MatrixXd::Zero(nx + k, k + nu);
+  a.B2.topRightCorner(nx, nu) = p.B2;
+  a.B2.bottomLeftCorner(k, k).setIdentity();
+  a.C1 = Eigen::MatrixXd::Zero(nz, nx + k);
+  a.C1.leftCols(nx) = p.C1;
+  a.D11 = p.D11;
+  a.D12 = Eigen::MatrixXd::Zero(nz, k + nu);
+  a.D12.rightCols(nu) = p.D12;
+  a.C2 = Eigen::MatrixXd::Zero(k + ny, nx + k);
+  a.C2.topRightCorner(k, k).setIdentity();
+  a.C2.bottomLeftCorner(ny, nx) = p.C2;
+  a.D21 = Eigen::MatrixXd::Zero(k + ny, nw);
+  a.D21.bottomRows(ny) = p.D21;
+  return a;
+}
+
+std::vector<double> SofFrequencyGrid(const LftPlant& plant, int grid_points) {
+  const Eigen::VectorXcd poles = lti::Poles(plant.A);
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  std::vector<double> mags;
+  for (Eigen::Index i = 0; i < poles.size(); ++i) {
+    const double m = std::abs(poles[i]);
+    if (m > 0.0 && std::isfinite(m)) {
+      lo = std::min(lo, m);
+      hi = std::max(hi, m);
+      mags.push_back(m);
+    }
+  }
+  if (!(hi > 0.0)) lo = hi = 1.0;
+  std::vector<double> grid{0.0};
+  if (grid_points > 0) {
+    const std::vector<double> w = lti::LogSpace(0.01 * lo, 100.0 * hi, grid_points);
+    grid.insert(grid.end(), w.begin(), w.end());
+  }
+  grid.insert(grid.end(), mags.begin(), mags.end());
+  std::sort(grid.begin(), grid.end());
+  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+  return grid;
+}
+
+SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (options.random_starts < 0) throw std::invalid_argument("SolveSof: random_starts < 0");
+  const LftPlant plant = AugmentForOrder(original, options.order);
+  const int nu = plant.nu(), ny = plant.ny(), n = nu * ny;
+  const goals::GoalPlant gp = plant.ToGoalPlant();
+  const std::vector<double> grid = SofFrequencyGrid(original, options.grid_points);
+
+  tuner::TuningProblem problem;
+  problem.num_params = n;
+  problem.lower = Eigen::VectorXd::Constant(n, -options.gain_bound);
+  problem.upper = Eigen::VectorXd::Constant(n, options.gain_bound);
+  problem.initial = Eigen::VectorXd::Zero(n);
+  problem.start_scale = Eigen::VectorXd::Zero(n);  // the tuner draws no starts of its own
+  problem.min_decay = options.min_decay;
+  tuner::TuningPoint point;
+  goals::Requirement norm_goal;
+  norm_goal.id = "hinf";
+  norm_goal.description = "||T_zw||_inf";
+  norm_goal.type = goals::GoalType::kGain;
+  point.goals.emplace_back(norm_goal, gp, grid);
+  point.gain.K0 = Eigen::MatrixXd::Zero(nu, ny);
+  for (int c = 0; c < ny; ++c) {
+    for (int r = 0; r < nu; ++r) point.gain.terms.push_back({c * nu + r, r, c, 1.0});
+  }
+  point.stability_plant = gp;
+  problem.points.push_back(std::move(point));
+
+  // Starts, drawn in order from one generator (the same for any thread count).
+  std::vector<Eigen::VectorXd> starts{Eigen::VectorXd::Zero(n)};
+  std::mt19937_64 rng(options.seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int s = 0; s < options.random_starts; ++s) {
+    Eigen::VectorXd x(n);
+    for (int i = 0; i < n; ++i) {
+      x[i] = std::clamp(options.start_scale * normal(rng), -options.gain_bound, options.gain_bound);
+    }
+    starts.push_back(std::move(x));
+  }
+  const Eigen::VectorXcd open_poles = lti::Poles(plant.A);
+  double radius = 1.0;
+  for (Eigen::Index i = 0; i < open_poles.size(); ++i) {
+    radius = std::max(radius, std::abs(open_poles[i]));
+  }
+  const double target = -options.stabilise_margin * radius;
+
+  std::vector<tuner::TunerResult> results(starts.size());
+  std::mutex progress_mutex;
+  auto run = [&](std::size_t s) {
+    Eigen::VectorXd x = starts[s];
+    if (goals::ClosedLoopSpectralAbscissa(gp, Unvec(x, nu, ny), false).value > target) {
+      x = Stabilise(gp, x, nu, ny, target, options.gain_bound);
+    }
+    tuner::TuningProblem p = problem;
+    p.initial = x;
+    tuner::TunerOptions to;
+    to.random_starts = 0;
+    to.seed = options.seed;
+    to.threads = 1;
+    to.inner = options.inner;
+    to.max_refinements = options.max_refinements;
+    if (options.progress) {
+      to.progress = [&, s](const std::string& line) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        options.progress(fmt::format("{} start {}:{}", original.name, s, line));
+      };
+    }
+    results[s] = tuner::Tune(p, to);
+  };
+  const int threads = std::max(
+      1, std::min(static_cast<int>(starts.size()),
+                  options.threads > 0 ? options.threads
+                                      : static_cast<int>(std::thread::hardware_concurrency())));
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t s = next++; s < starts.size(); s = next++) run(s);
+  };
+  if (threads == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+
+  std::size_t best = 0;
+  for (std::size_t s = 1; s < results.size(); ++s) {
+    if (Better(results[s], results[best])) best = s;
+  }
+  SofResult out;
+  out.best_start = static_cast<int>(best);
+  for (const auto& r : results) {
+    for (const auto& sr : r.starts) out.evaluations += sr.evaluations;
+  }
+  out.K = Unvec(results[best].x, nu, ny);
+  out.tuner_norm = results[best].certified.worst_soft;
+  const lti::HinfNormResult h = lti::HinfNorm(plant.CloseLoop(out.K));
+  out.norm = h.norm;
+  out.peak_frequency = h.peak_frequency;
+  out.stable = h.stable;
+  const int k = options.order;
+  if (k == 0) {
+    out.controller = lti::StateSpace::Gain(out.K);
+  } else {
+    out.controller = lti::StateSpace::Make(out.K.topLeftCorner(k, k), out.K.topRightCorner(k, ny - k),
+                                           out.K.bottomLeftCorner(nu - k, k),
+                                           out.K.bottomRightCorner(nu - k, ny - k));
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace ftc::benchmark

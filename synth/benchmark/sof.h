@@ -1,0 +1,89 @@
+#pragma once
+// Static-output-feedback (and fixed-order) H-infinity synthesis on a plant in LFT form
+// (lft_plant.h) with the general tuner (synth/tuner), as HIFOO (Burke, Henrion, Lewis,
+// Overton, "HIFOO - a MATLAB package for fixed-order controller design and H-infinity
+// optimization", IFAC ROCOND 2006) poses it:
+//
+//   minimise over K   || T_zw(K) ||_inf,   T_zw = lft(P, K),   u = K y,
+//   subject to        A + B2 K C2 stable (spectral abscissa <= -min_decay).
+//
+// The tuning problem has one design point: K (nu x ny) fully free with x = vec(K) (column-
+// major: x[c * nu + r] = K(r, c)), one soft goal ||T_zw||_inf (goals::Goal with a kGain
+// requirement and no weight on the plain plant) and the tuner's stability constraint.
+//
+// Algorithm (two phases per start, as HIFOO does):
+//   starts: start 0 is K = 0; starts 1..random_starts have entries K_ij = start_scale * N(0, 1)
+//           drawn in order from one std::mt19937_64 seeded with `seed`.
+//   phase 1 (only for a start whose closed loop is not stable with margin): minimise the
+//           spectral abscissa alpha(K) = max Re eig(A + B2 K C2) by BFGS with a weak-Wolfe line
+//           search (A. S. Lewis and M. L. Overton, "Nonsmooth optimization via quasi-Newton
+//           methods", Math. Prog. 141, 2013: HIFOO's own method), stopping as soon as
+//           alpha <= -stabilise_margin.
+//   phase 2: tuner::Tune from that point (random_starts = 0 inside the tuner: the starts are
+//           ours), the epigraph problem on a frequency grid, certified with exact norms and
+//           refined at the certified peaks.
+//   result:  the best start by (stable, smallest certified norm, lowest index).
+// Starts run on `threads` threads; every start is computed independently and the choice is
+// ordered, so the result (the bytes of K) is the same for any thread count.
+//
+// Dynamic output feedback of order k > 0, by the standard augmentation: with the controller
+//   dx_K = A_K x_K + B_K y,   u = C_K x_K + D_K y,
+// the augmented plant (state [x; x_K], controls [dx_K; u], measurements [x_K; y])
+//   A_a  = [A 0; 0 0_k],   B1_a = [B1; 0],   B2_a = [0 B2; I_k 0],
+//   C1_a = [C1 0],         D12_a = [0 D12],  C2_a = [0 I_k; C2 0],   D21_a = [0; D21]
+// closed by the static gain K_a = [A_K B_K; C_K D_K] ((k + nu) x (k + ny)) has exactly the
+// closed loop of the plant with that k-th order controller. SolveSof tunes K_a; the
+// controller is returned as a state-space system too.
+
+#include <Eigen/Dense>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "synth/benchmark/lft_plant.h"
+#include "synth/lti/state_space.h"
+#include "synth/tuner/inner_solver.h"
+
+namespace ftc::benchmark {
+
+struct SofOptions {
+  int order = 0;                // controller order k (0: static output feedback)
+  int random_starts = 4;        // besides the start K = 0
+  std::uint64_t seed = 1;
+  int threads = 0;              // 0: std::thread::hardware_concurrency()
+  double start_scale = 1.0;     // standard deviation of the random starts' entries
+  double gain_bound = 1e4;      // |K_ij| <= gain_bound
+  double min_decay = 1e-7;      // stability: max Re(p) <= -min_decay (the tuner's default)
+  double stabilise_margin = 1e-3;  // phase 1 stops at alpha <= -margin * max(1, |A|_2 scale)
+  int grid_points = 40;         // log-spaced points per decade range (plus DC and |poles|)
+  tuner::InnerOptions inner;    // inner solver (SLSQP by default)
+  int max_refinements = 8;
+  // Progress lines, called from one thread at a time, never when null.
+  std::function<void(const std::string&)> progress;
+};
+
+struct SofResult {
+  Eigen::MatrixXd K;            // the static gain on the (augmented) plant
+  lti::StateSpace controller;   // order k: (A_K, B_K, C_K, D_K); order 0: the gain K
+  double norm = 0.0;            // lti::HinfNorm(lft(P, K)): re-certified; +inf if unstable
+  double peak_frequency = 0.0;
+  double tuner_norm = 0.0;      // the tuner's certified worst soft value
+  bool stable = false;
+  double seconds = 0.0;         // wall time of SolveSof
+  int best_start = 0;
+  int evaluations = 0;          // epigraph evaluations over all starts
+};
+
+// The augmented plant of order k (k = 0 returns the plant). Throws std::invalid_argument for
+// k < 0.
+LftPlant AugmentForOrder(const LftPlant& plant, int order);
+
+// The frequency grid SolveSof uses for a plant: 0, then grid_points log-spaced points from
+// 0.01 to 100 times the range of the open-loop pole magnitudes (1 rad/s where A has only
+// poles at the origin), then the pole magnitudes themselves.
+std::vector<double> SofFrequencyGrid(const LftPlant& plant, int grid_points);
+
+SofResult SolveSof(const LftPlant& plant, const SofOptions& options);
+
+}  // namespace ftc::benchmark
