@@ -170,7 +170,7 @@ DesignConfig LoadDesignConfig(const std::string& path) {
   std::set<std::string> names;
   for (std::size_t i = 0; i < loops.size(); ++i) {
     const io::Node l = loops.At(i);
-    l.ExpectOnlyKeys({"name", "degree", "fixed"});
+    l.ExpectOnlyKeys({"name", "degree", "fixed", "initial"});
     LoopConfig loop;
     const io::Node name = l["name"];
     loop.name = name.AsString();
@@ -191,6 +191,21 @@ DesignConfig LoadDesignConfig(const std::string& path) {
         FixedCoefficient fc = ParseFixed(f, loop, c.gravity);
         if (!powers.insert(fc.power).second) f["power"].Fail("power fixed twice");
         loop.fixed.push_back(std::move(fc));
+      }
+    }
+    if (const auto init = l.Optional("initial")) {
+      if (!init->IsSequence() || init->size() == 0 ||
+          static_cast<int>(init->size()) > loop.degree + 1) {
+        init->Fail("expected 1 to degree + 1 rows of start values");
+      }
+      for (std::size_t k = 0; k < init->size(); ++k) {
+        const io::Node row = init->At(k);
+        const std::vector<double> v = row.AsVector();
+        if (v.size() != loop.gain_names.size()) {
+          row.Fail("expected " + std::to_string(loop.gain_names.size()) + " values");
+        }
+        loop.initial.push_back(
+            Eigen::Map<const Eigen::RowVectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
       }
     }
     c.loops.push_back(std::move(loop));

@@ -22,6 +22,9 @@
 //           nominal_poles: [-2.5, [-2.25, 3.85], [-2.25, -3.85], [-1.45, 1.65], [-1.45, -1.65]]
 //         # or  gains: [K_1, ..., K_n, K_i]    (the whole coefficient)
 //         # or  entries: {Kq: 0}              (some entries, by gain name)
+//       initial:                          # optional: start values of the coefficients,
+//         - [30, 17.7, 56.3, 9.9, 24.5]   #   one row per power (default 0); fixed entries
+//                                         #   keep their fixed value
 //
 // nominal_poles fixes K_0 to the gains that place the poles of the integral-augmented loop
 // plant (the paper, section 3.1). Every problem is an io::InputError with file, line and key.
@@ -49,6 +52,7 @@ struct LoopConfig {
   multicopter::LoopKind kind = multicopter::LoopKind::kXPitch;
   int degree = 1;
   std::vector<FixedCoefficient> fixed;
+  std::vector<Eigen::RowVectorXd> initial;  // start values per power (may be empty)
   std::vector<std::string> gain_names;
 };
 

@@ -25,6 +25,9 @@ LoopDesign BuildLoopDesign(const config::DesignConfig& config, const config::Loo
   for (const auto& r : config.requirements.requirements) {
     if (r.AppliesTo(loop.name)) d.requirements.push_back(r);
   }
+  for (std::size_t j = 0; j < loop.initial.size(); ++j) {
+    d.surface.SetCoefficient(static_cast<int>(j), loop.initial[j]);
+  }
   for (const auto& f : loop.fixed) {
     Eigen::MatrixXd c = d.surface.Coefficient(f.power);
     for (const auto& [index, value] : f.entries) {

@@ -9,14 +9,15 @@ tuner::TuningProblem MakeTuningProblem(const LoopDesign& design) {
   tuner::TuningProblem p;
   const control::GainSurface& s = design.surface;
   p.num_params = s.NumFree();
-  p.initial = Eigen::VectorXd::Zero(p.num_params);
+  p.initial = s.FreeValues();  // the config's start values (0 by default)
   p.lower = Eigen::VectorXd::Constant(p.num_params, -1e4);
   p.upper = Eigen::VectorXd::Constant(p.num_params, 1e4);
   p.start_scale.resize(p.num_params);
   const Eigen::MatrixXd& k0 = s.Coefficient(0);
   for (int i = 0; i < p.num_params; ++i) {
     const auto& slot = s.FreeSlots()[static_cast<std::size_t>(i)];
-    p.start_scale[i] = std::max(1.0, std::abs(k0(slot.row, slot.col)));
+    p.start_scale[i] =
+        std::max({1.0, std::abs(k0(slot.row, slot.col)), std::abs(p.initial[i])});
   }
   const goals::ControllerPorts ports{{multicopter::kControlSignal},
                                      {multicopter::kMeasurementSignal}};

@@ -5,9 +5,10 @@
 // each design point's gain is the surface at its gamma (affine in the parameters), and the
 // point's goals are the loop's requirements on its model.
 //
-// Defaults (documented in the README): the first start is the nominal controller (every free
-// coefficient 0, i.e. K(gamma) = K_0), random starts are normal around it with a standard
-// deviation of max(1, |K_0|) per gain entry, parameters are bounded to +-1e4.
+// Defaults (documented in the README): the first start is the configuration's start values
+// (free coefficients 0 unless the loop gives `initial`: with K_0 fixed this is the nominal
+// controller K(gamma) = K_0), random starts are normal around it with a standard deviation of
+// max(1, |K_0|, |start|) per gain entry, parameters are bounded to +-1e4.
 
 #include <string>
 #include <vector>
