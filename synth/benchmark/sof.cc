@@ -221,6 +221,7 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
     to.threads = 1;
     to.inner = options.inner;
     to.max_refinements = options.max_refinements;
+    to.pointwise_epigraph = options.pointwise_epigraph;
     if (options.progress) {
       to.progress = [&, s](const std::string& line) {
         std::lock_guard<std::mutex> lock(progress_mutex);

@@ -58,6 +58,7 @@ struct SofOptions {
   double stabilise_margin = 1e-3;  // phase 1 stops at alpha <= -margin * max(1, |A|_2 scale)
   int grid_points = 40;         // log-spaced points per decade range (plus DC and |poles|)
   tuner::InnerOptions inner;    // inner solver (SLSQP by default)
+  bool pointwise_epigraph = true;  // one constraint per grid frequency (tuner.h)
   int max_refinements = 8;
   // Progress lines, called from one thread at a time, never when null.
   std::function<void(const std::string&)> progress;

@@ -95,6 +95,14 @@ GoalValue Goal::OnGrid(const Eigen::MatrixXd& K) const {
   return gain_->OnGrid(K);
 }
 
+std::vector<GoalValue> Goal::OnGridPoints(const Eigen::MatrixXd& K, bool with_gradient) const {
+  if (IsPoleGoal()) {
+    const PoleGoalValue p = EvaluatePoleGoal(plant_, requirement_.poles, K, with_gradient);
+    return {GoalValue{p.value, std::nan(""), p.dK}};
+  }
+  return gain_->OnGridPoints(K, with_gradient);
+}
+
 GoalValue Goal::Certified(const Eigen::MatrixXd& K) const {
   if (IsPoleGoal()) {
     const PoleGoalValue p = EvaluatePoleGoal(plant_, requirement_.poles, K, false);

@@ -49,6 +49,10 @@ class Goal {
   const WeightedGainGoal* gain_goal() const { return gain_ ? &*gain_ : nullptr; }
 
   GoalValue OnGrid(const Eigen::MatrixXd& K) const;
+  // The grid value at every grid point (WeightedGainGoal::OnGridPoints); a pole goal gives
+  // its one value (OnGrid).
+  std::vector<GoalValue> OnGridPoints(const Eigen::MatrixXd& K, bool with_gradient) const;
+  int NumGridPoints() const { return gain_ ? gain_->NumGridPoints() : 1; }
   GoalValue Certified(const Eigen::MatrixXd& K) const;
   void AddFrequency(double w);
 

@@ -158,6 +158,19 @@ GoalValue WeightedGainGoal::OnGrid(const Eigen::MatrixXd& K) const {
   return best;
 }
 
+std::vector<GoalValue> WeightedGainGoal::OnGridPoints(const Eigen::MatrixXd& K,
+                                                      bool with_gradient) const {
+  std::vector<GoalValue> out(static_cast<std::size_t>(NumGridPoints()));
+  if (out.empty()) return out;
+  const lti::FrequencyResponse response(ClosedLoopWithSensitivities(K));
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    GoalValue& v = out[k];
+    v.frequency = k < grid_.size() ? grid_[k] : std::numeric_limits<double>::infinity();
+    v.value = Sigma(response, v.frequency, K, with_gradient ? &v.dK : nullptr);
+  }
+  return out;
+}
+
 double WeightedGainGoal::AtFrequency(const Eigen::MatrixXd& K, double w) const {
   const lti::FrequencyResponse response(ClosedLoopWithSensitivities(K));
   return Sigma(response, w, K, nullptr);

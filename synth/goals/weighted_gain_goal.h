@@ -79,6 +79,12 @@ class WeightedGainGoal {
 
   // Max of (1) over the grid with its gradient (2). Does not test stability.
   GoalValue OnGrid(const Eigen::MatrixXd& K) const;
+  // (1) at every grid point (in grid order, w = +infinity last when kept), each with its
+  // gradient (3) when with_gradient: the smooth pieces of OnGrid's max, for the tuner's
+  // pointwise epigraph (one constraint per frequency). Does not test stability.
+  std::vector<GoalValue> OnGridPoints(const Eigen::MatrixXd& K, bool with_gradient) const;
+  // Number of entries OnGridPoints returns.
+  int NumGridPoints() const { return static_cast<int>(grid_.size()) + (include_infinity_ ? 1 : 0); }
   // Value of (1) at one frequency (no gradient).
   double AtFrequency(const Eigen::MatrixXd& K, double w) const;
   // Exact value of (1) (no gradient).

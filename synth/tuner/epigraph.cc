@@ -5,11 +5,15 @@
 
 namespace ftc::tuner {
 
-Epigraph::Epigraph(const TuningProblem& problem) : problem_(problem) {
+Epigraph::Epigraph(const TuningProblem& problem, bool pointwise)
+    : problem_(problem), pointwise_(pointwise) {
   bool any_soft = false;
   for (const auto& p : problem_.points) {
-    for (const auto& g : p.goals) any_soft = any_soft || !g.requirement().hard;
-    num_constraints_ += static_cast<int>(p.goals.size()) + 1;
+    for (const auto& g : p.goals) {
+      any_soft = any_soft || !g.requirement().hard;
+      num_constraints_ += pointwise_ ? g.NumGridPoints() : 1;
+    }
+    num_constraints_ += 1;  // stability
   }
   hard_as_soft_ = !any_soft;
 }
@@ -26,7 +30,10 @@ EpigraphEvaluation Epigraph::Evaluate(const Eigen::VectorXd& z, bool with_jacobi
   for (const auto& point : problem_.points) {
     const Eigen::MatrixXd K = point.gain.Evaluate(x);
     for (const auto& goal : point.goals) {
-      const goals::GoalValue v = goal.OnGrid(K);
+      const std::vector<goals::GoalValue> values =
+          pointwise_ ? goal.OnGridPoints(K, with_jacobian)
+                     : std::vector<goals::GoalValue>{goal.OnGrid(K)};
+      for (const goals::GoalValue& v : values) {
       const bool soft = !goal.requirement().hard || hard_as_soft_;
       double value = v.value;
       const bool capped = !(value < kValueCap);  // also catches NaN and inf
@@ -43,6 +50,7 @@ EpigraphEvaluation Epigraph::Evaluate(const Eigen::VectorXd& z, bool with_jacobi
         out.jacobian(row, n) = soft ? -1.0 : 0.0;
       }
       ++row;
+      }
     }
     const goals::SpectralAbscissaValue a =
         goals::ClosedLoopSpectralAbscissa(point.stability_plant, K, with_jacobian);

@@ -11,6 +11,13 @@
 // pole_goal.h), chained to x through the affine gain (control::AffineGain). Values are capped
 // at kValueCap so that an unstable intermediate point cannot hand the solver an infinity.
 // With no soft goal, the hard goals play the soft role too (minimise their largest value).
+//
+// Pointwise form (pointwise = true): every grid frequency of a frequency-domain goal is a
+// constraint of its own, c_{p,g,k}(z) = f_{p,g}(x, w_k) - t (or - 1), instead of one row for
+// the grid max. The max of smooth functions then reaches the solver as the smooth pieces
+// themselves, so an SQP method sees every peak that is active at a minimax point (several
+// peaks equalised, the typical H-infinity optimum) rather than zig-zagging between them.
+// It has more rows (sum of grid sizes), so it suits problems with few goals and models.
 
 #include <Eigen/Dense>
 #include <vector>
@@ -31,7 +38,7 @@ struct EpigraphEvaluation {
 
 class Epigraph {
  public:
-  explicit Epigraph(const TuningProblem& problem);
+  explicit Epigraph(const TuningProblem& problem, bool pointwise = false);
 
   int num_params() const { return problem_.num_params; }
   int num_constraints() const { return num_constraints_; }
@@ -42,6 +49,7 @@ class Epigraph {
  private:
   const TuningProblem& problem_;
   bool hard_as_soft_ = false;
+  bool pointwise_ = false;
   int num_constraints_ = 0;
 };
 

@@ -47,13 +47,16 @@ StartResult RunStart(TuningProblem problem, int index, const Eigen::VectorXd& x0
   Eigen::VectorXd z(n + 1);
   z.head(n) = x0;
   z[n] = 0.0;
-  const Epigraph epigraph(problem);
   auto say = [&](const std::string& line) {
     if (!options.progress) return;
     std::lock_guard<std::mutex> lock(progress_mutex);
     options.progress(line);
   };
+  Eigen::VectorXd best_x;
+  CertifiedValues best_certified;
   for (int round = 0; round <= options.max_refinements; ++round) {
+    // Built each round: in pointwise form the row count follows the (refined) grids.
+    const Epigraph epigraph(problem, options.pointwise_epigraph);
     const InnerResult inner =
         SolveInner(epigraph, z, problem.lower, problem.upper, options.inner);
     z = inner.z;
@@ -61,6 +64,10 @@ StartResult RunStart(TuningProblem problem, int index, const Eigen::VectorXd& x0
     r.status = inner.status;
     r.x = z.head(n);
     r.certified = Certify(problem, r.x);
+    if (round == 0 || Better(r.certified, best_certified)) {
+      best_x = r.x;
+      best_certified = r.certified;
+    }
     // Compare certified and grid values; refine the grids where they differ.
     bool agree = true;
     for (std::size_t p = 0; p < problem.points.size(); ++p) {
@@ -93,6 +100,8 @@ StartResult RunStart(TuningProblem problem, int index, const Eigen::VectorXd& x0
       break;
     }
   }
+  r.x = best_x;
+  r.certified = best_certified;
   return r;
 }
 

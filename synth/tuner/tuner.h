@@ -11,6 +11,8 @@
 //      3. where certified and grid values differ by more than `grid_tolerance` (relative),
 //         or a hard goal is met on the grid but not exactly, add the certified peak frequency
 //         to that goal's grid; if none differs, stop.
+//  the start's result is its best round (certified values compared as between starts: a
+//  refined grid can lead the next round to a worse certified point);
 //  keep the best start by: stable at every point, then hard goals <= 1, then the smallest
 //  certified worst soft value; ties go to the lower start index.
 //
@@ -35,6 +37,9 @@ struct TunerOptions {
   InnerOptions inner;
   double grid_tolerance = 1e-4;    // relative agreement of grid and certified values
   int max_refinements = 8;
+  // The pointwise epigraph (epigraph.h): one constraint per grid frequency. Better minimax
+  // solutions for problems with few goals and models (e.g. benchmark plants); off by default.
+  bool pointwise_epigraph = false;
   // Progress lines ("Display = 'iter'"); called from one thread at a time, never when null.
   std::function<void(const std::string&)> progress;
 };
