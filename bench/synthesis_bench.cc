@@ -1,6 +1,6 @@
 // Wall time of the paper's full synthesis (4 loops, all goals, default starts) and how it
 // grows with the number of design models and with the frequency grid. Run:
-//   build/bench/bench_synthesis --benchmark_min_time=1x
+//   build/bench/bench_synthesis --benchmark_repetitions=1
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -27,7 +27,7 @@ void BM_PaperSynthesis(benchmark::State& state) {
     const ftc::design::SynthesisResult r = ftc::design::Synthesize(config, options);
     worst = 0.0;
     for (const auto& l : r.loops) worst = std::max(worst, l.result.certified.worst_soft);
-    benchmark::DoNotOptimize(worst);
+    benchmark::DoNotOptimize(r.schedule.loops.data());
   }
   state.counters["models"] = models;
   state.counters["worst_soft"] = worst;
@@ -45,9 +45,10 @@ void BM_XPitchGrid(benchmark::State& state) {
   for (auto _ : state) {
     const ftc::design::LoopDesign d = ftc::design::BuildLoopDesign(
         config, config.loops[0], ftc::lti::LogSpace(1e-3, 1e4, points));
-    const ftc::tuner::TunerResult r = ftc::tuner::Tune(ftc::design::MakeTuningProblem(d), options);
+    const ftc::tuner::TuningProblem problem = ftc::design::MakeTuningProblem(d);
+    const ftc::tuner::TunerResult r = ftc::tuner::Tune(problem, options);
     worst = r.certified.worst_soft;
-    benchmark::DoNotOptimize(worst);
+    benchmark::DoNotOptimize(r.x.data());
   }
   state.counters["grid_points"] = points;
   state.counters["worst_soft"] = worst;
