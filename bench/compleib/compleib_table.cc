@@ -4,7 +4,9 @@
 // hifoo_reference.txt (../shared/compleib). Prints a Markdown table and the totals.
 //
 //   compleib_table [--plants FILE] [--reference FILE] [--starts N] [--grid N] [--threads T]
-//                  [--solver slsqp|ipopt] [--seed S] [--order K]
+//                  [--solver slsqp|ipopt] [--seed S] [--order K] [--scale X]
+//                  [--tolerance X] [--max-evaluations N] [--only NAME]
+//                  [--exact-peak-from ROUND]
 //
 // Timing is wall time of SolveSof per plant (what `ftcsynth sof` reports), after one untimed
 // warm-up plant so that first-touch costs are not charged to AC1.
@@ -60,6 +62,7 @@ int main(int argc, char** argv) {
   std::string plants_path = FTC_SOURCE_DIR "/../shared/compleib/plants.json";
   std::string reference_path = FTC_SOURCE_DIR "/../shared/compleib/hifoo_reference.txt";
   ftc::benchmark::SofOptions options;
+  std::string only;  // one plant
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
     if (key == "--plants") plants_path = value;
@@ -69,6 +72,11 @@ int main(int argc, char** argv) {
     else if (key == "--threads") options.threads = std::stoi(value);
     else if (key == "--seed") options.seed = std::stoull(value);
     else if (key == "--order") options.order = std::stoi(value);
+    else if (key == "--scale") options.start_scale = std::stod(value);
+    else if (key == "--tolerance") options.inner.relative_tolerance = std::stod(value);
+    else if (key == "--max-evaluations") options.inner.max_evaluations = std::stoi(value);
+    else if (key == "--only") only = value;
+    else if (key == "--exact-peak-from") options.exact_peak_from_round = std::stoi(value);
     else if (key == "--solver") {
       options.inner.solver =
           value == "ipopt" ? ftc::tuner::Solver::kIpopt : ftc::tuner::Solver::kSlsqp;
@@ -85,6 +93,7 @@ int main(int argc, char** argv) {
   double hifoo_total = 0.0, ours_total = 0.0;
   int within = 0, compared = 0;
   for (const auto& plant : plants) {
+    if (!only.empty() && plant.name != only) continue;
     const ftc::benchmark::SofResult r = ftc::benchmark::SolveSof(plant, options);
     const auto it = reference.find(plant.name);
     std::string hn = "-", ratio = "-", hs = "-";

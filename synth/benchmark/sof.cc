@@ -222,6 +222,7 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
     to.inner = options.inner;
     to.max_refinements = options.max_refinements;
     to.pointwise_epigraph = options.pointwise_epigraph;
+    to.exact_peak_from_round = options.exact_peak_from_round;
     if (options.progress) {
       to.progress = [&, s](const std::string& line) {
         std::lock_guard<std::mutex> lock(progress_mutex);

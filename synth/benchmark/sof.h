@@ -57,8 +57,10 @@ struct SofOptions {
   double min_decay = 1e-7;      // stability: max Re(p) <= -min_decay (the tuner's default)
   double stabilise_margin = 1e-3;  // phase 1 stops at alpha <= -margin * max(1, |A|_2 scale)
   int grid_points = 40;         // log-spaced points per decade range (plus DC and |poles|)
-  tuner::InnerOptions inner;    // inner solver (SLSQP by default)
+  // Inner solver: SLSQP, x tolerance 1e-8 (1e-7, the tuner default, stops AC1 at 2.5e-8).
+  tuner::InnerOptions inner{tuner::Solver::kSlsqp, 400, 1e-8};
   bool pointwise_epigraph = true;  // one constraint per grid frequency (tuner.h)
+  int exact_peak_from_round = 2;  // then the exact norm as a row too (tuner.h)
   int max_refinements = 8;
   // Progress lines, called from one thread at a time, never when null.
   std::function<void(const std::string&)> progress;

@@ -103,6 +103,11 @@ std::vector<GoalValue> Goal::OnGridPoints(const Eigen::MatrixXd& K, bool with_gr
   return gain_->OnGridPoints(K, with_gradient);
 }
 
+GoalValue Goal::CertifiedWithGradient(const Eigen::MatrixXd& K) const {
+  if (IsPoleGoal()) return OnGrid(K);
+  return gain_->CertifiedWithGradient(K);
+}
+
 GoalValue Goal::Certified(const Eigen::MatrixXd& K) const {
   if (IsPoleGoal()) {
     const PoleGoalValue p = EvaluatePoleGoal(plant_, requirement_.poles, K, false);

@@ -53,6 +53,9 @@ class Goal {
   // its one value (OnGrid).
   std::vector<GoalValue> OnGridPoints(const Eigen::MatrixXd& K, bool with_gradient) const;
   int NumGridPoints() const { return gain_ ? gain_->NumGridPoints() : 1; }
+  // Exact value with its gradient at the peak (WeightedGainGoal::CertifiedWithGradient); a
+  // pole goal gives OnGrid (its value is exact).
+  GoalValue CertifiedWithGradient(const Eigen::MatrixXd& K) const;
   GoalValue Certified(const Eigen::MatrixXd& K) const;
   void AddFrequency(double w);
 

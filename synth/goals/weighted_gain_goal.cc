@@ -193,4 +193,15 @@ GoalValue WeightedGainGoal::Certified(const Eigen::MatrixXd& K) const {
   return out;
 }
 
+GoalValue WeightedGainGoal::CertifiedWithGradient(const Eigen::MatrixXd& K) const {
+  GoalValue out = Certified(K);
+  if (!std::isfinite(out.value) || std::isnan(out.frequency)) {
+    out.dK = Eigen::MatrixXd::Zero(K.rows(), K.cols());
+    return out;
+  }
+  const lti::FrequencyResponse response(ClosedLoopWithSensitivities(K));
+  Sigma(response, out.frequency, K, &out.dK);
+  return out;
+}
+
 }  // namespace ftc::goals

@@ -89,6 +89,10 @@ class WeightedGainGoal {
   double AtFrequency(const Eigen::MatrixXd& K, double w) const;
   // Exact value of (1) (no gradient).
   GoalValue Certified(const Eigen::MatrixXd& K) const;
+  // Exact value of (1) with the gradient (3) at its peak frequency (HIFOO's gradient of the
+  // H-infinity norm, valid where the peak is unique and its singular value simple); dK is
+  // zero when the closed loop is unstable (value +infinity).
+  GoalValue CertifiedWithGradient(const Eigen::MatrixXd& K) const;
   // The weighted closed loop W_L T(K) W_R in state space.
   lti::StateSpace WeightedClosedLoop(const Eigen::MatrixXd& K) const;
 

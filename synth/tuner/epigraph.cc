@@ -5,13 +5,14 @@
 
 namespace ftc::tuner {
 
-Epigraph::Epigraph(const TuningProblem& problem, bool pointwise)
-    : problem_(problem), pointwise_(pointwise) {
+Epigraph::Epigraph(const TuningProblem& problem, bool pointwise, bool exact_peak)
+    : problem_(problem), pointwise_(pointwise), exact_peak_(pointwise && exact_peak) {
   bool any_soft = false;
   for (const auto& p : problem_.points) {
     for (const auto& g : p.goals) {
       any_soft = any_soft || !g.requirement().hard;
       num_constraints_ += pointwise_ ? g.NumGridPoints() : 1;
+      if (exact_peak_ && !g.IsPoleGoal()) num_constraints_ += 1;
     }
     num_constraints_ += 1;  // stability
   }
@@ -30,9 +31,10 @@ EpigraphEvaluation Epigraph::Evaluate(const Eigen::VectorXd& z, bool with_jacobi
   for (const auto& point : problem_.points) {
     const Eigen::MatrixXd K = point.gain.Evaluate(x);
     for (const auto& goal : point.goals) {
-      const std::vector<goals::GoalValue> values =
+      std::vector<goals::GoalValue> values =
           pointwise_ ? goal.OnGridPoints(K, with_jacobian)
                      : std::vector<goals::GoalValue>{goal.OnGrid(K)};
+      if (exact_peak_ && !goal.IsPoleGoal()) values.push_back(goal.CertifiedWithGradient(K));
       for (const goals::GoalValue& v : values) {
       const bool soft = !goal.requirement().hard || hard_as_soft_;
       double value = v.value;

@@ -18,6 +18,10 @@
 // themselves, so an SQP method sees every peak that is active at a minimax point (several
 // peaks equalised, the typical H-infinity optimum) rather than zig-zagging between them.
 // It has more rows (sum of grid sizes), so it suits problems with few goals and models.
+// With exact_peak = true (pointwise form only), each frequency-domain goal has one more row:
+// its exact value (goal.h CertifiedWithGradient: the H-infinity norm on the band, gradient at
+// the peak, HIFOO's function) minus t, so that no iterate can hide a peak between grid points;
+// an unstable iterate gets the capped value there. One H-infinity norm per goal per evaluation.
 
 #include <Eigen/Dense>
 #include <vector>
@@ -38,7 +42,7 @@ struct EpigraphEvaluation {
 
 class Epigraph {
  public:
-  explicit Epigraph(const TuningProblem& problem, bool pointwise = false);
+  explicit Epigraph(const TuningProblem& problem, bool pointwise = false, bool exact_peak = false);
 
   int num_params() const { return problem_.num_params; }
   int num_constraints() const { return num_constraints_; }
@@ -50,6 +54,7 @@ class Epigraph {
   const TuningProblem& problem_;
   bool hard_as_soft_ = false;
   bool pointwise_ = false;
+  bool exact_peak_ = false;
   int num_constraints_ = 0;
 };
 

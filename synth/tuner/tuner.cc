@@ -56,7 +56,9 @@ StartResult RunStart(TuningProblem problem, int index, const Eigen::VectorXd& x0
   CertifiedValues best_certified;
   for (int round = 0; round <= options.max_refinements; ++round) {
     // Built each round: in pointwise form the row count follows the (refined) grids.
-    const Epigraph epigraph(problem, options.pointwise_epigraph);
+    const bool exact_peak =
+        options.exact_peak_from_round >= 0 && round >= options.exact_peak_from_round;
+    const Epigraph epigraph(problem, options.pointwise_epigraph, exact_peak);
     const InnerResult inner =
         SolveInner(epigraph, z, problem.lower, problem.upper, options.inner);
     z = inner.z;
@@ -90,9 +92,9 @@ StartResult RunStart(TuningProblem problem, int index, const Eigen::VectorXd& x0
         }
       }
     }
-    say(fmt::format("  start {} round {}: Soft = {}, Hard = {}, stable = {}, evaluations = {}{}",
+    say(fmt::format("  start {} round {}: Soft = {}, Hard = {}, stable = {}, evaluations = {} ({}){}",
                     index, round, Value(r.certified.worst_soft), Value(r.certified.worst_hard),
-                    r.certified.stable ? "yes" : "no", inner.evaluations,
+                    r.certified.stable ? "yes" : "no", inner.evaluations, inner.status,
                     agree ? "" : " (grids refined)"));
     r.refinements = round;
     if (agree) {

@@ -40,6 +40,11 @@ struct TunerOptions {
   // The pointwise epigraph (epigraph.h): one constraint per grid frequency. Better minimax
   // solutions for problems with few goals and models (e.g. benchmark plants); off by default.
   bool pointwise_epigraph = false;
+  // With the pointwise form, from this refinement round on (< 0: never, the default): one more
+  // row per frequency-domain goal, its exact value with the gradient at the peak (epigraph.h),
+  // so that iterates cannot exploit gaps of the grid when refinement alone keeps chasing new
+  // peaks (costs one H-infinity norm per goal and evaluation).
+  int exact_peak_from_round = -1;
   // Progress lines ("Display = 'iter'"); called from one thread at a time, never when null.
   std::function<void(const std::string&)> progress;
 };
