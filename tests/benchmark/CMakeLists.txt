@@ -1,0 +1,1 @@
+ftc_add_test(benchmark_sof_test SOURCES sof_test.cc LIBS ftc::benchmark)

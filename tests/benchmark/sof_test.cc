@@ -1,0 +1,155 @@
+// SolveSof (synth/benchmark/sof.h) and the COMPleib plants loader (lft_plant.h).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "synth/benchmark/lft_plant.h"
+#include "synth/benchmark/sof.h"
+#include "synth/io/input_error.h"
+#include "synth/lti/hinf_norm.h"
+#include "synth/lti/interconnect.h"
+
+namespace ftc::benchmark {
+namespace {
+
+const std::string kPlants = FTC_SOURCE_DIR "/../shared/compleib/plants.json";
+
+LftPlant Plant(const std::string& name) {
+  for (auto& p : LoadPlantsFile(kPlants)) {
+    if (p.name == name) return p;
+  }
+  ADD_FAILURE() << "no plant " << name;
+  return {};
+}
+
+// HIFOO 3.5's static-output-feedback norms, ../shared/compleib/hifoo_reference.txt (HIFOO 3.501,
+// 3 random starts, seed 1, GNU Octave 7.3): AC2 0.1114893, HE1 0.15394412, REA1 0.9020322.
+struct Reference {
+  const char* name;
+  double hifoo_norm;
+};
+
+class CompleibTest : public ::testing::TestWithParam<Reference> {};
+
+TEST_P(CompleibTest, WithinOnePercentOfHifoo) {
+  const Reference ref = GetParam();
+  const SofResult r = SolveSof(Plant(ref.name), SofOptions{});
+  ASSERT_TRUE(r.stable);
+  EXPECT_LE(r.norm, 1.01 * ref.hifoo_norm) << ref.name;
+  // The re-certified norm (lti::HinfNorm of lft(P, K)) is the tuner's certified value.
+  EXPECT_NEAR(r.norm, r.tuner_norm, 1e-8 * r.norm) << ref.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Hifoo, CompleibTest,
+                         ::testing::Values(Reference{"AC2", 0.1114893},
+                                           Reference{"HE1", 0.15394412},
+                                           Reference{"REA1", 0.9020322}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+bool SameBytes(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+TEST(SolveSof, SameBytesAcrossRunsAndThreadCounts) {
+  const LftPlant plant = Plant("HE1");
+  SofOptions one;
+  one.threads = 1;
+  SofOptions two;
+  two.threads = 2;
+  const SofResult a = SolveSof(plant, one);
+  const SofResult b = SolveSof(plant, one);
+  const SofResult c = SolveSof(plant, two);
+  EXPECT_TRUE(SameBytes(a.K, b.K));
+  EXPECT_TRUE(SameBytes(a.K, c.K));
+  EXPECT_EQ(a.norm, c.norm);
+  EXPECT_EQ(a.best_start, c.best_start);
+}
+
+// Known optimum. dx = a x + w + u, z = [x; r u], y = x, u = k y (a < 0):
+//   T(s) = [1; r k] / (s - a - k),  stable for k < -a, a first-order low-pass, so
+//   ||T||_inf = |T(0)| = sqrt(1 + r^2 k^2) / (-a - k) =: g(k).
+// d ln g / dk = r^2 k / (1 + r^2 k^2) + 1 / (-a - k) = 0  <=>  1 - a r^2 k = 0, so
+//   k* = 1 / (a r^2),  and for a = -1: g(k*) = r / sqrt(1 + r^2)
+// (g -> inf as k -> -a and g -> r as k -> -inf, so this is the global minimum). With r = 2:
+//   k* = -1/4, ||T||* = 2 / sqrt(5).
+TEST(SolveSof, FirstOrderPlantReachesTheAnalyticOptimum) {
+  LftPlant p;
+  p.name = "first_order";
+  p.A = Eigen::MatrixXd::Constant(1, 1, -1.0);
+  p.B1 = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  p.B2 = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  p.C1 = (Eigen::MatrixXd(2, 1) << 1.0, 0.0).finished();
+  p.C2 = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  p.D11 = Eigen::MatrixXd::Zero(2, 1);
+  p.D12 = (Eigen::MatrixXd(2, 1) << 0.0, 2.0).finished();
+  p.D21 = Eigen::MatrixXd::Zero(1, 1);
+  const SofResult r = SolveSof(p, SofOptions{});
+  ASSERT_TRUE(r.stable);
+  EXPECT_NEAR(r.norm, 2.0 / std::sqrt(5.0), 1e-7);
+  EXPECT_NEAR(r.K(0, 0), -0.25, 1e-3);  // the optimum is flat: |dK| ~ sqrt(dnorm)
+}
+
+// Order k: the static gain on the augmented plant is the k-th order controller on the plant.
+TEST(SolveSof, OrderOneControllerClosesTheSameLoop) {
+  const LftPlant plant = Plant("NN2");
+  SofOptions options;
+  options.order = 1;
+  options.random_starts = 1;
+  const SofResult r = SolveSof(plant, options);
+  ASSERT_TRUE(r.stable);
+  ASSERT_EQ(r.controller.nx(), 1);
+  const lti::StateSpace loop = lti::LowerLft(plant.ToStateSpace(), r.controller, plant.ny(), plant.nu());
+  EXPECT_NEAR(lti::HinfNorm(loop).norm, r.norm, 1e-9 * r.norm);
+  // A first-order controller can do no worse than HIFOO's static one (2.2215833).
+  EXPECT_LE(r.norm, 2.2215833 * 1.01);
+}
+
+TEST(LftPlant, LoadsTheSixteenCompleibPlants) {
+  const auto plants = LoadPlantsFile(kPlants);
+  ASSERT_EQ(plants.size(), 16u);
+  EXPECT_EQ(plants[1].name, "AC2");
+  EXPECT_EQ(plants[1].nx(), 5);
+  EXPECT_EQ(plants[1].ToStateSpace().nu(), plants[1].nw() + plants[1].nu());
+}
+
+const char* kGood = R"({"name": "P", "nx": 1, "nw": 1, "nu": 1, "nz": 1, "ny": 1,
+  "A": [[-1]], "B1": [[1]], "B2": [[1]], "C1": [[1]], "C2": [[1]],
+  "D11": [[0]], "D12": [[0]], "D21": [[0]]})";
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    LoadPlantsString(text, "plants.json");
+  } catch (const io::InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(LftPlant, RejectsBadFiles) {
+  EXPECT_EQ(LoadPlantsString(std::string("[") + kGood + "]", "p.json").size(), 1u);
+  auto replace = [](std::string s, const std::string& from, const std::string& to) {
+    s.replace(s.find(from), from.size(), to);
+    return "[" + s + "]";
+  };
+  EXPECT_NE(ErrorOf(kGood).find("list"), std::string::npos);           // not a list
+  EXPECT_NE(ErrorOf("[]").find("no plant"), std::string::npos);
+  EXPECT_NE(ErrorOf(replace(kGood, "\"A\": [[-1]], ", "")).find("A"), std::string::npos);
+  EXPECT_NE(ErrorOf(replace(kGood, "[[-1]]", "[[-1, 0]]")).find("A must be 1 x 1"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(replace(kGood, "\"nx\": 1", "\"nx\": 0")).find("nx"), std::string::npos);
+  EXPECT_NE(ErrorOf(replace(kGood, "\"B2\": [[1]]", "\"B2\": [[\"x\"]]")).find("B2"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(replace(kGood, "\"name\": \"P\"", "\"name\": \"P\", \"D22\": [[0]]"))
+                .find("D22"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string("[") + kGood + "," + kGood + "]").find("duplicate"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[{").find("plants.json"), std::string::npos);     // not JSON
+  EXPECT_THROW(LoadPlantsFile("/nonexistent/plants.json"), io::InputError);
+}
+
+}  // namespace
+}  // namespace ftc::benchmark
