@@ -55,7 +55,7 @@ struct SofOptions {
   double start_scale = 1.0;     // standard deviation of the random starts' entries
   double gain_bound = 1e4;      // |K_ij| <= gain_bound
   double min_decay = 1e-7;      // stability: max Re(p) <= -min_decay (the tuner's default)
-  double stabilise_margin = 1e-3;  // phase 1 stops at alpha <= -margin * max(1, |A|_2 scale)
+  double stabilise_margin = 1e-3;  // phase 1 stops at alpha <= -margin * max(1, max|eig(A)|)
   int grid_points = 40;         // log-spaced points per decade range (plus DC and |poles|)
   // Inner solver: SLSQP, x tolerance 1e-8 (1e-7, the tuner default, stops AC1 at 2.5e-8).
   tuner::InnerOptions inner{tuner::Solver::kSlsqp, 400, 1e-8};
