@@ -28,6 +28,7 @@ target_compile_options(ftc_warnings INTERFACE -Wall -Wextra -Wpedantic)
 add_subdirectory(runtime)
 add_subdirectory(synth)
 add_subdirectory(codegen)
+add_subdirectory(sim)
 
 if(FTC_BUILD_TESTS)
   find_package(GTest REQUIRED)
