@@ -5,11 +5,12 @@
 #include "synth/design/evaluation.h"
 #include "synth/io/input_error.h"
 #include "synth/report/evaluation_report.h"
+#include "synth/report/plots.h"
 
 namespace ftc::cli {
 
 std::string RunEvaluateCommand(const std::string& config_path, const std::string& gains_path,
-                               bool json) {
+                               bool json, const std::string& report_dir) {
   const config::DesignConfig config = config::LoadDesignConfig(config_path);
   const io::Node gains_root = io::Node::LoadFile(gains_path);
   const control::GainSchedule gains = config::ParseGains(gains_root);
@@ -19,7 +20,9 @@ std::string RunEvaluateCommand(const std::string& config_path, const std::string
                            "no gains for loop '" + loop.name + "' of " + config_path);
     }
   }
+  if (!report_dir.empty()) report::PrepareOutputFolder(report_dir);
   const design::Evaluation e = design::EvaluateDesign(config, gains);
+  if (!report_dir.empty()) report::WriteReportPlots(config, gains, report_dir);
   if (json) return report::EvaluationJson(e).Dump(2) + "\n";
   return report::FormatEvaluation(e);
 }

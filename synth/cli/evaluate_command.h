@@ -8,7 +8,8 @@
 namespace ftc::cli {
 
 // Throws io::InputError for bad files.
+// When report_dir is set, the plots of the gains (synth/report/plots.h) are written there.
 std::string RunEvaluateCommand(const std::string& config_path, const std::string& gains_path,
-                               bool json);
+                               bool json, const std::string& report_dir = "");
 
 }  // namespace ftc::cli

@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
   app.add_option("--gains-out", synth.gains_out, "Write the tuned gains (YAML) there");
   app.add_option("--output-dir", synth.output_dir,
                  "Write the header and report into this folder instead of the config's paths");
+  app.add_option("--report", synth.report_dir,
+                 "Write plots (PNG and SVG) of the synthesised design into this folder");
   bool synth_json = false;
   app.add_flag("--json", synth_json, "Print one JSON object instead of tables");
 
@@ -56,6 +58,9 @@ int main(int argc, char** argv) {
   evaluate->add_option("--gains", gains_path, "Gains file, e.g. models/paper_gains.yaml")
       ->required();
   evaluate->add_flag("--json", json, "Print one JSON object instead of text");
+  std::string evaluate_report;
+  evaluate->add_option("--report", evaluate_report,
+                       "Write plots (PNG and SVG) of the evaluated gains into this folder");
 
   ftc::cli::SofCommandOptions sof;
   CLI::App* sof_cmd = app.add_subcommand(
@@ -97,7 +102,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (evaluate->parsed()) {
-      std::fputs(ftc::cli::RunEvaluateCommand(config_path, gains_path, json).c_str(), stdout);
+      std::fputs(ftc::cli::RunEvaluateCommand(config_path, gains_path, json, evaluate_report).c_str(), stdout);
       return 0;
     }
     if (!synth.config_path.empty()) {

@@ -13,6 +13,7 @@
 #include "synth/io/input_error.h"
 #include "synth/io/json.h"
 #include "synth/report/evaluation_report.h"
+#include "synth/report/plots.h"
 
 namespace ftc::cli {
 namespace {
@@ -82,6 +83,8 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o) {
     throw io::InputError(config.file, 1, "name", config.name,
                          "expected a C++ identifier (it names the header's namespace)");
   }
+  // A bad --report folder is bad input: rejected before the synthesis runs.
+  if (!o.report_dir.empty()) report::PrepareOutputFolder(o.report_dir);
   tuner::TunerOptions t;
   t.random_starts = config.starts;
   t.seed = config.seed;
@@ -134,6 +137,10 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o) {
       j["gains"] = GainsJson(s.schedule);
       Write(config.report_path, j.Dump(2) + "\n");
       out.text += "wrote " + config.report_path + "\n";
+    }
+    if (!o.report_dir.empty()) {
+      const auto stems = report::WriteReportPlots(config, s.schedule, o.report_dir);
+      out.text += fmt::format("wrote {} plots (PNG and SVG) to {}\n", stems.size(), o.report_dir);
     }
   } else {
     out.text += "no files written: the design is not feasible\n";

@@ -16,6 +16,7 @@ struct SynthesizeOptions {
   std::string solver = "slsqp";
   std::string gains_out;       // when set, the tuned gains are written there (YAML, atomic)
   std::string output_dir;      // when set, the header and report go there (same file names)
+  std::string report_dir;      // when set, the plots (synth/report/plots.h) go there
 };
 
 struct SynthesizeOutcome {

@@ -1,0 +1,73 @@
+#pragma once
+// A small figure description (panels of line/marker plots with legends, linear or log axes,
+// filled regions) and its rendering with PLplot to PNG (pngcairo) and SVG (svg). The only
+// place in ftcsynth that calls PLplot (synth/report/plots.h builds the figures).
+//
+// Output files: DIR/STEM.png and DIR/STEM.svg. Each is rendered to a temporary name in DIR
+// (".STEM.png.tmp"), then renamed over the final name, so a failed or interrupted run leaves
+// an old plot as it was. DIR is created when missing. Rendering is deterministic: PLplot
+// 5.15's svg and pngcairo devices embed no date or host name, so the same figure gives the
+// same bytes (tests/report checks this). PLplot's state is global: renders are serialised.
+//
+// Text is PLplot text: "#gg" is a Greek gamma, "#gw" omega, "#gs" sigma, "#u...#d" raises;
+// EscapeText() protects arbitrary strings (a lone '#').
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ftc::report {
+
+struct Series {
+  std::string label;             // empty: not in the legend
+  std::vector<double> x, y;      // non-finite points (and y <= 0 on a log axis) break the line
+  int color = 0;                 // palette index (cycled over 8 colours; -1 black, -2 grey)
+  int line_style = 1;            // PLplot pllsty: 1 solid, 2 dashed, 3 dotted, ...; 0: no line
+  double line_width = 1.5;
+  std::string marker;            // glyph drawn at every point (plstring), e.g. "x"; empty: none
+  double marker_scale = 1.0;
+};
+
+// A filled polygon (light colour) behind the series, e.g. the required pole region.
+struct Region {
+  std::string label;
+  std::vector<double> x, y;
+  int color = 0;                 // index into the light palette (cycled over 4)
+};
+
+enum class LegendPosition { kTopRight, kTopLeft, kBottomRight, kBottomLeft, kNone };
+
+struct Panel {
+  std::string title, xlabel, ylabel;
+  bool log_x = false, log_y = false;
+  std::optional<std::pair<double, double>> x_range, y_range;  // default: from the data
+  std::vector<Region> regions;
+  std::vector<Series> series;
+  LegendPosition legend = LegendPosition::kTopRight;
+};
+
+struct Figure {
+  std::string title;             // above all panels
+  int rows = 1, cols = 1;        // panels fill the grid row by row
+  std::vector<Panel> panels;
+  int width = 1000, height = 750;  // pixels (PNG) / points (SVG)
+};
+
+// The axis range a panel gets for its data (or its explicit range): linear axes padded by 5%
+// (a constant series gets +-1 or +-10%), log axes widened to whole decades. Returned in data
+// units.
+std::pair<double, double> AutoRange(const std::vector<double>& values, bool log_axis);
+
+std::string EscapeText(const std::string& s);
+
+// Creates DIR when missing and checks that a file can be created in it (a probe file, then
+// removed), so a command can reject a bad --report folder before doing any work. Throws
+// io::InputError (file DIR) otherwise.
+void PrepareOutputFolder(const std::string& dir);
+
+// Writes DIR/STEM.png and DIR/STEM.svg. Throws io::InputError (file DIR) when DIR cannot be
+// created or written; the final files are then untouched.
+void WriteFigure(const Figure& figure, const std::string& dir, const std::string& stem);
+
+}  // namespace ftc::report
