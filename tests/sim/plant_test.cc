@@ -1,0 +1,227 @@
+// The plant (sim/plant.h) against calculations made independently of its code: hover
+// equilibrium, free fall, pure yaw torque, eqs. (1)-(3) written with the paper's full matrices,
+// the RK4 order of convergence, and the actuator model (faults, limits).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "generated/hexa.hpp"
+#include "generated/hexa_nnppnp.hpp"
+#include "generated/quad.hpp"
+#include "sim/plant.h"
+
+namespace ftc::sim {
+namespace {
+
+using Hexa = ftc_generated::hexa::Airframe;
+using Quad = ftc_generated::quad::Airframe;
+
+double MaxAbsDiff(const PlantState& a, const PlantState& b, int n) {
+  double d = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    d = std::fmax(d, std::fabs(a.pos[k] - b.pos[k]));
+    d = std::fmax(d, std::fabs(a.vel[k] - b.vel[k]));
+    d = std::fmax(d, std::fabs(a.euler[k] - b.euler[k]));
+    d = std::fmax(d, std::fabs(a.rates[k] - b.rates[k]));
+  }
+  for (int i = 0; i < n; ++i) d = std::fmax(d, std::fabs(a.w[i] - b.w[i]) * 1e-3);
+  return d;
+}
+
+TEST(Plant, HoverIsAnEquilibriumWithTrueMass) {
+  for (double mass_scale : {1.0, 1.5}) {
+    for (const AirframeParams& af : {AirframeParams::FromHeader<Hexa>(),
+                                     AirframeParams::FromHeader<ftc_generated::hexa_nnppnp::Airframe>(),
+                                     AirframeParams::FromHeader<Quad>()}) {
+      PlantOptions po;
+      po.mass_scale = mass_scale;
+      Plant p(af, po);
+      p.SetHover({0.3, -0.2, 1.0}, 0.4);
+      // Independent: n k_T w^2 = m g.
+      EXPECT_NEAR(af.n * af.kt * p.hover_speed() * p.hover_speed(), af.mass * mass_scale * af.gravity,
+                  1e-12);
+      const PlantState x0 = p.state();
+      double cmd[kMaxRotors], lae[kMaxRotors] = {};
+      for (int i = 0; i < af.n; ++i) cmd[i] = p.hover_speed();
+      for (int k = 0; k < 2000; ++k) p.Step(cmd, lae, {0, 0, 0}, 1e-3);
+      EXPECT_LT(MaxAbsDiff(p.state(), x0, af.n), 1e-9) << af.name << " mass x" << mass_scale;
+    }
+  }
+}
+
+TEST(Plant, FreeFallIsExactParabola) {
+  PlantOptions po;
+  po.motor_dynamics = false;  // rotors stop at once
+  Plant p(AirframeParams::FromHeader<Hexa>(), po);
+  p.SetHover({1.0, 2.0, 50.0}, 0.0);
+  double cmd[kMaxRotors] = {}, lae[kMaxRotors] = {};
+  const double h = 1e-3;
+  for (int k = 0; k < 2000; ++k) p.Step(cmd, lae, {0, 0, 0}, h);
+  const double t = 2.0, g = Hexa::kGravity;
+  EXPECT_NEAR(p.state().pos[2], 50.0 - 0.5 * g * t * t, 1e-9);
+  EXPECT_NEAR(p.state().vel[2], -g * t, 1e-9);
+  EXPECT_NEAR(p.state().pos[0], 1.0, 1e-12);
+  EXPECT_NEAR(p.state().euler[0], 0.0, 1e-12);
+}
+
+TEST(Plant, PureYawTorqueSpinsUpLinearly) {
+  // Quad "+": thrusts [a b a b] give L = M = 0 and N = 2 c (b - a) (rows of B_CA, paper eq. 4);
+  // a + b = m g / 2 keeps the total thrust at m g.
+  const AirframeParams af = AirframeParams::FromHeader<Quad>();
+  PlantOptions po;
+  po.motor_dynamics = false;
+  Plant p(af, po);
+  p.SetHover({0, 0, 1}, 0.0);
+  const double mg = af.mass * af.gravity, a = 0.2 * mg, b = 0.5 * mg - a, c = 0.016;
+  const double th[4] = {a, b, a, b};
+  double cmd[kMaxRotors], lae[kMaxRotors] = {};
+  for (int i = 0; i < 4; ++i) cmd[i] = std::sqrt(th[i] / af.kt);
+  const double n_yaw = 2.0 * c * (b - a), izz = Quad::kInertia[2];
+  const double h = 1e-3;
+  for (int k = 0; k < 500; ++k) p.Step(cmd, lae, {0, 0, 0}, h);
+  const double t = 0.5;
+  EXPECT_NEAR(p.state().rates[2], n_yaw / izz * t, 1e-9);
+  EXPECT_NEAR(p.state().euler[2], 0.5 * n_yaw / izz * t * t, 1e-9);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(p.state().vel[k], 0.0, 1e-9);
+  EXPECT_NEAR(p.state().euler[0], 0.0, 1e-12);
+  EXPECT_NEAR(p.state().euler[1], 0.0, 1e-12);
+}
+
+TEST(Plant, DerivativeMatchesPaperMatricesAtRandomStates) {
+  // Eqs. (1)-(3) written out with the full R_b/i and H(Phi) of section 2.1 and a general cross
+  // product, compared with the plant's expanded form.
+  const AirframeParams af = AirframeParams::FromHeader<Hexa>();
+  PlantOptions po;
+  po.mass_scale = 1.3;
+  po.inertia_scale[0] = 0.8;
+  po.inertia_scale[1] = 1.2;
+  po.inertia_scale[2] = 1.1;
+  po.motor_dynamics = false;
+  Plant p(af, po);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    PlantState x;
+    for (int k = 0; k < 3; ++k) {
+      x.pos[k] = u(rng);
+      x.vel[k] = u(rng);
+      x.euler[k] = 1.2 * u(rng);
+      x.rates[k] = 3.0 * u(rng);
+    }
+    double target[kMaxRotors];
+    for (int i = 0; i < af.n; ++i) target[i] = 500.0 + 400.0 * u(rng);
+    const double force[3] = {u(rng), u(rng), u(rng)};
+    PlantState dx;
+    p.Derivative(x, target, force, dx);
+    // Independent calculation.
+    double T = 0, Mb[3] = {0, 0, 0};
+    const double c = 0.016;
+    // rotor positions of the Firefly (header comment): angles 30, 90, 150, -150, -90, -30 deg
+    const double ang[6] = {30, 90, 150, -150, -90, -30};
+    const double spin[6] = {-1, 1, -1, 1, -1, 1};  // reaction torque sign (N, P alternating)
+    for (int i = 0; i < 6; ++i) {
+      const double ti = af.kt * target[i] * target[i];
+      const double rx = 0.215 * std::cos(ang[i] * M_PI / 180), ry = 0.215 * std::sin(ang[i] * M_PI / 180);
+      T += ti;
+      Mb[0] += ry * ti;   // r x [0 0 ti]: (ry ti, -rx ti, 0)
+      Mb[1] += -rx * ti;
+      Mb[2] += spin[i] * c * ti;
+    }
+    const double ph = x.euler[0], th = x.euler[1], ps = x.euler[2];
+    const double cf = std::cos(ph), sf = std::sin(ph), ct = std::cos(th), st = std::sin(th),
+                 cp = std::cos(ps), sp = std::sin(ps);
+    const double R[3][3] = {{ct * cp, ct * sp, -st},
+                            {sf * st * cp - cf * sp, sf * st * sp + cf * cp, sf * ct},
+                            {cf * st * cp + sf * sp, cf * st * sp - sf * cp, cf * ct}};  // R_b/i
+    const double m = af.mass * 1.3;
+    for (int k = 0; k < 3; ++k) {
+      double acc = R[2][k] * T / m + force[k] / m;  // R_i/b = R_b/i^T
+      if (k == 2) acc -= af.gravity;
+      EXPECT_NEAR(dx.vel[k], acc, 1e-9);
+      EXPECT_NEAR(dx.pos[k], x.vel[k], 1e-15);
+    }
+    const double I[3] = {af.inertia[0] * 0.8, af.inertia[1] * 1.2, af.inertia[2] * 1.1};
+    const double w[3] = {x.rates[0], x.rates[1], x.rates[2]};
+    const double Iw[3] = {I[0] * w[0], I[1] * w[1], I[2] * w[2]};
+    const double wxIw[3] = {w[1] * Iw[2] - w[2] * Iw[1], w[2] * Iw[0] - w[0] * Iw[2],
+                            w[0] * Iw[1] - w[1] * Iw[0]};
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(dx.rates[k], (-wxIw[k] + Mb[k]) / I[k], 1e-8);
+    const double H[3][3] = {{1, sf * std::tan(th), cf * std::tan(th)},
+                            {0, cf, -sf},
+                            {0, sf / ct, cf / ct}};
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(dx.euler[k], H[k][0] * w[0] + H[k][1] * w[1] + H[k][2] * w[2], 1e-12);
+  }
+}
+
+TEST(Plant, Rk4ConvergesAtFourthOrder) {
+  // Asymmetric constant commands with motor lag: a tumbling, accelerating trajectory. The error
+  // against a fine-step solution must fall by 2^4 = 16 per halving of the step.
+  const AirframeParams af = AirframeParams::FromHeader<Hexa>();
+  PlantOptions po;  // motor dynamics on, tau_up = tau_down = header value
+  auto run = [&](double h) {
+    Plant p(af, po);
+    p.SetHover({0, 0, 10}, 0.3);
+    double cmd[kMaxRotors], lae[kMaxRotors] = {0.1, 0, 0.3, 0, 0, 0.2};
+    for (int i = 0; i < af.n; ++i) cmd[i] = p.hover_speed() * (1.0 + 0.03 * i);
+    const int n = static_cast<int>(std::lround(0.4 / h));
+    for (int k = 0; k < n; ++k) p.Step(cmd, lae, {0.2, -0.1, 0}, h);
+    return p.state();
+  };
+  const PlantState ref = run(0.4 / 12800);
+  double err[3];
+  const double hs[3] = {0.4 / 100, 0.4 / 200, 0.4 / 400};
+  for (int j = 0; j < 3; ++j) err[j] = MaxAbsDiff(run(hs[j]), ref, af.n);
+  for (int j = 0; j < 2; ++j) {
+    const double order = std::log2(err[j] / err[j + 1]);
+    EXPECT_GT(order, 3.7) << "h = " << hs[j] << " err " << err[j] << " -> " << err[j + 1];
+    EXPECT_LT(order, 4.3) << "h = " << hs[j] << " err " << err[j] << " -> " << err[j + 1];
+  }
+}
+
+TEST(Plant, ActuatorFaultsAndSpeedLimit) {
+  const AirframeParams af = AirframeParams::FromHeader<Hexa>();
+  Plant p(af, PlantOptions{});
+  const double cmd[6] = {500, 500, 500, 500, 2000, -5};
+  const double lae[6] = {0.0, 0.36, 1.0, 0.75, 0.0, 0.0};
+  double tgt[kMaxRotors];
+  p.Targets(cmd, lae, tgt);
+  EXPECT_DOUBLE_EQ(tgt[0], 500.0);
+  EXPECT_NEAR(tgt[1], 400.0, 1e-12);  // thrust effectiveness 1 - 0.36 = 0.64 = 0.8^2
+  EXPECT_EQ(tgt[2], 0.0);             // total failure
+  EXPECT_NEAR(tgt[3], 250.0, 1e-12);
+  EXPECT_EQ(tgt[4], af.speed_max);    // 10000 rpm limit
+  EXPECT_EQ(tgt[5], 0.0);
+  // Thrust effectiveness: T_i = k_T (sqrt(1 - lae) w)^2 = (1 - lae) k_T w^2.
+  EXPECT_NEAR(af.kt * tgt[1] * tgt[1], (1.0 - 0.36) * af.kt * 500.0 * 500.0, 1e-12);
+}
+
+TEST(Plant, MotorLagIsFirstOrder) {
+  const AirframeParams af = AirframeParams::FromHeader<Hexa>();
+  PlantOptions po;
+  po.tau_up = 0.0125;
+  po.tau_down = 0.025;
+  Plant p(af, po);
+  p.SetHover({0, 0, 100}, 0.0);
+  const double w0 = p.hover_speed();
+  double cmd[kMaxRotors], lae[kMaxRotors] = {};
+  for (int i = 0; i < 6; ++i) cmd[i] = i < 3 ? w0 + 100.0 : w0 - 100.0;
+  const double h = 1e-3;
+  for (int k = 0; k < 25; ++k) p.Step(cmd, lae, {0, 0, 0}, h);
+  // RK4 on w' = (target - w) / tau multiplies the error by R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24,
+  // z = -h / tau, each step: exact for the discrete scheme ...
+  auto rk4 = [&](double tau) {
+    const double z = -h / tau;
+    return std::pow(1.0 + z + z * z / 2 + z * z * z / 6 + z * z * z * z / 24, 25);
+  };
+  EXPECT_NEAR(p.state().w[0], w0 + 100.0 * (1.0 - rk4(0.0125)), 1e-9);
+  EXPECT_NEAR(p.state().w[5], w0 - 100.0 * (1.0 - rk4(0.025)), 1e-9);
+  // ... and within RK4's global error (25 (h/tau)^5 / 120 relative, about 1e-5 m/s here) of
+  // the continuous first-order response.
+  EXPECT_NEAR(p.state().w[0], w0 + 100.0 * (1.0 - std::exp(-0.025 / 0.0125)), 2e-5);
+  EXPECT_NEAR(p.state().w[5], w0 - 100.0 * (1.0 - std::exp(-0.025 / 0.025)), 2e-6);
+}
+
+}  // namespace
+}  // namespace ftc::sim
