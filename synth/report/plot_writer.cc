@@ -31,13 +31,14 @@ void SetPalette() {
       {255, 255, 255}, {0, 0, 0},       {200, 200, 200}, {205, 238, 205},
       {205, 222, 245}, {245, 210, 210}, {232, 232, 232}, {31, 119, 180},
       {255, 127, 14},  {44, 160, 44},   {214, 39, 40},   {148, 103, 189},
-      {140, 86, 75},   {227, 119, 194}, {188, 189, 34},  {0, 0, 0}};
+      {140, 86, 75},   {227, 119, 194}, {188, 189, 34},  {130, 130, 130}};
   for (int i = 0; i < 16; ++i) plscol0(i, rgb[i][0], rgb[i][1], rgb[i][2]);
 }
 
 int SeriesColor(int color) {
   if (color == -1) return kBlack;
   if (color == -2) return kGrey;
+  if (color == -3) return 15;
   const int c = ((color % kNumColors) + kNumColors) % kNumColors;
   return kFirstColor + c;
 }
@@ -208,8 +209,10 @@ void DrawPanel(const Panel& p, double vx0, double vx1, double vy0, double vy1) {
   plbox(bx.c_str(), 0.0, 0, by.c_str(), 0.0, 0);
   plschr(0.0, 1.0);
   plmtex("b", 2.8, 0.5, 0.5, p.xlabel.c_str());
-  plmtex("l", 4.6, 0.5, 0.5, p.ylabel.c_str());
+  plmtex("l", 4.2, 0.5, 0.5, p.ylabel.c_str());
+  plschr(0.0, 0.9);
   plmtex("t", 0.8, 0.5, 0.5, p.title.c_str());
+  plschr(0.0, 1.0);
   DrawLegend(p);
 }
 
@@ -229,7 +232,7 @@ void Render(const Figure& f, const char* device, const std::string& file) {
     if (r >= rows) break;
     const double x0 = c * cw, y1 = 1.0 - title_h - r * ch;
     // Margins in page fractions, in characters' worth at the default size.
-    const double left = 85.0 / f.width, right = 25.0 / f.width, bottom = 60.0 / f.height,
+    const double left = 110.0 / f.width, right = 25.0 / f.width, bottom = 75.0 / f.height,
                  top = 40.0 / f.height;
     DrawPanel(f.panels[i], x0 + left, x0 + cw - right, y1 - ch + bottom, y1 - top);
   }

@@ -22,7 +22,8 @@ namespace ftc::report {
 struct Series {
   std::string label;             // empty: not in the legend
   std::vector<double> x, y;      // non-finite points (and y <= 0 on a log axis) break the line
-  int color = 0;                 // palette index (cycled over 8 colours; -1 black, -2 grey)
+  int color = 0;                 // palette index (cycled over 8 colours; -1 black, -2 light grey,
+                                 // -3 mid grey)
   int line_style = 1;            // PLplot pllsty: 1 solid, 2 dashed, 3 dotted, ...; 0: no line
   double line_width = 1.5;
   std::string marker;            // glyph drawn at every point (plstring), e.g. "x"; empty: none

@@ -279,16 +279,37 @@ Figure PoleFigure(const std::string& loop, const PoleCurves& c) {
     Region allowed;
     allowed.label = "required region";
     allowed.color = 0;
-    const double yd = std::min(d * t, 1e3 * ymax), ye = std::min(-xmin * t, 1e3 * ymax);
-    allowed.x = {-d, -d, xmin, xmin};
-    allowed.y = {-yd, yd, ye, -ye};
+    // Upper boundary of the region: y = d t on x = -d, then y = -x t, clipped to the window.
+    std::vector<double> ux{-d}, uy{std::min(d * t, ymax)};
+    if (d * t < ymax) {
+      const double xc = -ymax / t;  // where the damping line leaves the window
+      if (xc > xmin) {
+        ux.push_back(xc);
+        uy.push_back(ymax);
+      } else {
+        ux.push_back(xmin);
+        uy.push_back(-xmin * t);
+      }
+    }
+    if (ux.back() > xmin) {
+      ux.push_back(xmin);
+      uy.push_back(uy.back());
+    }
+    for (std::size_t k = 0; k < ux.size(); ++k) {
+      allowed.x.push_back(ux[k]);
+      allowed.y.push_back(uy[k]);
+    }
+    for (std::size_t k = ux.size(); k-- > 0;) {
+      allowed.x.push_back(ux[k]);
+      allowed.y.push_back(-uy[k]);
+    }
     p.regions.push_back(allowed);
     if (r.min_damping > 0.0) {
       Series damping;
       damping.label = "#gz = " + Num(r.min_damping);
       damping.color = -1;
-      damping.line_style = 2;
-      damping.line_width = 1.2;
+      damping.line_style = 1;
+      damping.line_width = 1.0;
       damping.x = {xmin, 0.0, kNaN, 0.0, xmin};
       damping.y = {-xmin * t, 0.0, kNaN, 0.0, xmin * t};
       p.series.push_back(damping);
@@ -297,7 +318,7 @@ Figure PoleFigure(const std::string& loop, const PoleCurves& c) {
       Series decay;
       decay.label = "decay = " + Num(d);
       decay.color = -1;
-      decay.line_style = 3;
+      decay.line_style = 2;
       decay.line_width = 1.2;
       decay.x = {-d, -d};
       decay.y = {-ymax, ymax};
@@ -330,7 +351,7 @@ Figure PoleFigure(const std::string& loop, const PoleCurves& c) {
 
 Figure StepFigure(const std::string& loop, const std::vector<StepCurve>& curves) {
   Figure f;
-  f.title = EscapeText(loop) + ": step response r #(2192) y";
+  f.title = EscapeText(loop) + ": step response r \u2192 y";
   Panel p;
   p.xlabel = "t (s)";
   p.ylabel = "y";
@@ -379,15 +400,15 @@ Figure StepFigure(const std::string& loop, const std::vector<StepCurve>& curves)
 
 Figure GoalFigure(const std::string& loop, const GoalCurves& c) {
   Figure f;
-  f.title = EscapeText(loop) + ": goal " + EscapeText(c.id) + " (" + EscapeText(c.description) +
-            ")";
-  if (f.title.size() > 95) f.title = f.title.substr(0, 92) + "...";
+  f.title = EscapeText(loop) + ": goal " + EscapeText(c.id) + ", scheduled K(#gg) on every design model";
+  std::string description = c.description;
+  if (description.size() > 80) description = description.substr(0, 77) + "...";
   Panel p;
   p.log_x = true;
   p.log_y = true;
   p.xlabel = "#gw (rad/s)";
   p.ylabel = "normalised #gs#dmax#u(W T(j#gw))";
-  p.title = "scheduled K(#gg) on every design model; bound 1";
+  p.title = EscapeText(description);
   bool labelled = false;
   for (std::size_t m = 0; m < c.values.size(); ++m) {
     if (static_cast<int>(m) == c.worst) continue;
@@ -396,7 +417,7 @@ Figure GoalFigure(const std::string& loop, const GoalCurves& c) {
     labelled = true;
     s.x = c.w;
     s.y = c.values[m];
-    s.color = -2;
+    s.color = -3;
     s.line_width = 1.0;
     p.series.push_back(std::move(s));
   }
