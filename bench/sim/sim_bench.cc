@@ -10,14 +10,15 @@
 
 namespace {
 
-void BM_Scenario(benchmark::State& state, const char* file, ftc::sim::ControllerKind k) {
+void BM_Scenario(benchmark::State& state, const char* file, ftc::sim::ControllerKind k,
+                 bool keep_log = true) {
   ftc::sim::Scenario s = ftc::sim::LoadScenario(std::string(FTC_SOURCE_DIR) + "/sim/scenarios/" + file);
   s.controller = k;
   s.duration_s = 20.0;
   s.step_s = 0.001;
   s.control_period_s = 0.001;
   ftc::sim::RunOptions opt;
-  opt.keep_log = true;
+  opt.keep_log = keep_log;
   double simulated = 0.0;
   for (auto _ : state) {
     const ftc::sim::RunResult r = ftc::sim::RunScenario(s, opt);
@@ -32,6 +33,10 @@ BENCHMARK_CAPTURE(BM_Scenario, case1_ftc_mrac, "case1.yaml", ftc::sim::Controlle
 BENCHMARK_CAPTURE(BM_Scenario, case2_ftc, "case2.yaml", ftc::sim::ControllerKind::kFtc)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Scenario, case3_ftc_mrac, "case3.yaml", ftc::sim::ControllerKind::kFtcMrac)
+    ->Unit(benchmark::kMillisecond);
+// The same without the log: the cost of keeping it in memory.
+BENCHMARK_CAPTURE(BM_Scenario, case1_ftc_mrac_nolog, "case1.yaml",
+                  ftc::sim::ControllerKind::kFtcMrac, false)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
