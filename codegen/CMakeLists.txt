@@ -4,7 +4,6 @@
 # readers (synth/config) on top.
 add_library(ftc_codegen
   sha256.cc
-  atomic_write.cc
   cpp_literal.cc
   codegen_input.cc
   resolved_input.cc

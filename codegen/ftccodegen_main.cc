@@ -12,7 +12,7 @@
 #include <string>
 #include <system_error>
 
-#include "codegen/atomic_write.h"
+#include "synth/io/atomic_write.h"
 #include "codegen/generate_from_files.h"
 #include "synth/io/input_error.h"
 
@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   }
   try {
     const std::string text = ftc::codegen::GenerateHeaderFromFiles(req);
-    ftc::codegen::WriteFileAtomically(out, text);
+    ftc::io::WriteFileAtomically(out, text);
     return 0;
   } catch (const ftc::io::InputError& e) {
     std::fprintf(stderr, "ftccodegen: error: %s\n", e.what());

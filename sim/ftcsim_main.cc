@@ -15,6 +15,7 @@
 
 #include "sim/run.h"
 #include "sim/scenario.h"
+#include "synth/io/atomic_write.h"
 #include "synth/io/input_error.h"
 
 namespace {
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
       for (char& c : ctl)
         if (c == '+') c = '_';
       csv_path = out_dir + "/" + r.scenario + "_" + ctl + ".csv";
-      ftc::sim::WriteFileAtomically(csv_path, ftc::sim::LogCsv(r));
+      ftc::io::WriteFileAtomically(csv_path, ftc::sim::LogCsv(r));
     }
     if (json) {
       std::printf("%s\n", ftc::sim::MetricsJson(r).c_str());

@@ -82,46 +82,5 @@ std::string LogCsv(const RunResult& r) {
   return out;
 }
 
-void WriteFileAtomically(const std::string& path, const std::string& text) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
-  std::string tmpl = path + ".tmpXXXXXX";
-  const int fd = mkstemp(tmpl.data());
-  if (fd < 0) throw std::system_error(errno, std::generic_category(), "cannot create a temporary file for " + path);
-  auto fail = [&](const char* what) {
-    const int err = errno;
-    ::close(fd);
-    ::unlink(tmpl.c_str());
-    throw std::system_error(err, std::generic_category(), std::string(what) + " " + path);
-  };
-  const char* p = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    const ssize_t w = ::write(fd, p, left);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      fail("cannot write");
-    }
-    p += w;
-    left -= static_cast<std::size_t>(w);
-  }
-  if (::fchmod(fd, 0644) != 0) fail("cannot chmod");
-  if (::fsync(fd) != 0) fail("cannot fsync");
-  if (::close(fd) != 0) {
-    const int err = errno;
-    ::unlink(tmpl.c_str());
-    throw std::system_error(err, std::generic_category(), "cannot close " + path);
-  }
-  if (::rename(tmpl.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmpl.c_str());
-    throw std::system_error(err, std::generic_category(), "cannot rename onto " + path);
-  }
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
-  if (dfd >= 0) {
-    (void)::fsync(dfd);
-    ::close(dfd);
-  }
-}
 
 }  // namespace ftc::sim

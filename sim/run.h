@@ -75,8 +75,5 @@ RunResult RunScenario(const Scenario& s, const RunOptions& opt = RunOptions());
 std::string MetricsJson(const RunResult& r);
 /// CSV text of the log (header line, then one row per kept step).
 std::string LogCsv(const RunResult& r);
-/// Writes text to path atomically (temporary file in the same directory, fsync, rename).
-/// Throws std::system_error naming the path.
-void WriteFileAtomically(const std::string& path, const std::string& text);
 
 }  // namespace ftc::sim

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "codegen/atomic_write.h"
+#include "synth/io/atomic_write.h"
 #include "codegen/generate_header.h"
 #include "synth/config/design_config.h"
 #include "synth/design/evaluation.h"
@@ -56,7 +56,7 @@ void Write(const std::string& path, const std::string& text) {
   const auto parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
   try {
-    codegen::WriteFileAtomically(path, text);
+    io::WriteFileAtomically(path, text);
   } catch (const std::exception& ex) {
     throw io::InputError(path, 0, "", "", std::string("cannot write: ") + ex.what());
   }

@@ -4,6 +4,7 @@ add_library(ftc_io
   yaml_node.cc
   json.cc
   system_file.cc
+  atomic_write.cc
 )
 add_library(ftc::io ALIAS ftc_io)
 target_include_directories(ftc_io PUBLIC ${PROJECT_SOURCE_DIR})

@@ -3,6 +3,7 @@
 #include "synth/config/airframe_file.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -152,7 +153,7 @@ TEST(AirframeFile, PaperLimitsInTheFireflyFile) {
 }
 
 TEST(AirframeFile, SectionMayNameAFileRelativeToItsConfig) {
-  const auto dir = std::filesystem::temp_directory_path() / "ftc_airframe_file_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("ftc_airframe_file_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir / "airframes");
   std::ofstream(dir / "airframes" / "q.yaml") << kQuad;
   std::ofstream(dir / "design.yaml") << "name: d\nairframe: airframes/q.yaml\n";

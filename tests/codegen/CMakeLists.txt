@@ -3,7 +3,6 @@
 # controller run with generated headers, and generated/ kept up to date.
 ftc_add_test(codegen_sha256_test SOURCES sha256_test.cc LIBS ftc::codegen)
 ftc_add_test(codegen_literal_test SOURCES cpp_literal_test.cc LIBS ftc::codegen)
-ftc_add_test(codegen_atomic_write_test SOURCES atomic_write_test.cc LIBS ftc::codegen)
 ftc_add_test(codegen_emitter_test SOURCES header_emitter_test.cc LIBS ftc::codegen)
 target_include_directories(codegen_emitter_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/airframe)
 

@@ -1,6 +1,7 @@
 #include "synth/config/design_config.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -15,7 +16,7 @@ const std::string kRoot = FTC_SOURCE_DIR;
 
 // Writes `text` as a config beside a copy of the paper's requirements and loads it.
 std::string LoadError(const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "ftc_design_config_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("ftc_design_config_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::filesystem::copy_file(kRoot + "/requirements/medium_multicopter.yaml", dir / "req.yaml",
                              std::filesystem::copy_options::overwrite_existing);

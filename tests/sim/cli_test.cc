@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -18,8 +19,10 @@ struct Out {
 };
 
 Out RunCli(const std::string& args) {
+  // Per-process names: ctest runs the tests of this file in parallel processes.
   const std::string dir = testing::TempDir();
-  const std::string o = dir + "/ftcsim_out.txt", e = dir + "/ftcsim_err.txt";
+  const std::string tag = std::to_string(::getpid());
+  const std::string o = dir + "/ftcsim_out_" + tag + ".txt", e = dir + "/ftcsim_err_" + tag + ".txt";
   const std::string cmd = std::string(FTCSIM_EXE) + " " + args + " >" + o + " 2>" + e;
   const int rc = std::system(cmd.c_str());
   auto slurp = [](const std::string& p) {
@@ -28,13 +31,17 @@ Out RunCli(const std::string& args) {
     ss << f.rdbuf();
     return ss.str();
   };
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(o), slurp(e)};
+  Out r{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(o), slurp(e)};
+  std::filesystem::remove(o);
+  std::filesystem::remove(e);
+  return r;
 }
 
 const std::string kCase1 = std::string(FTC_SOURCE_DIR) + "/sim/scenarios/case1.yaml";
 
 TEST(FtcsimCli, JsonAndCsv) {
-  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "ftcsim_csv";
+  const std::filesystem::path dir =
+      std::filesystem::path(testing::TempDir()) / ("ftcsim_csv_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const Out r = RunCli("--scenario " + kCase1 + " --controller ftc --json --out " + dir.string());
   ASSERT_EQ(r.status, 0) << r.err;
@@ -54,7 +61,7 @@ TEST(FtcsimCli, JsonAndCsv) {
 }
 
 TEST(FtcsimCli, BadInputIsOneLineExit2) {
-  const std::string dir = testing::TempDir() + "/ftcsim_bad";
+  const std::string dir = testing::TempDir() + "/ftcsim_bad_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   const std::string bad = dir + "/bad.yaml";
   std::ofstream(bad) << "name: x\nairframe: hexa\nduration_s: 5\nreference: {type: hover}\n"

@@ -1,14 +1,15 @@
 // WriteFileAtomically: complete new content, no temporary left behind, old file kept on failure.
-#include "codegen/atomic_write.h"
+#include "synth/io/atomic_write.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <system_error>
 
-namespace ftc::codegen {
+namespace ftc::io {
 namespace {
 
 namespace fs = std::filesystem;
@@ -21,7 +22,7 @@ std::string Read(const fs::path& p) {
 }
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / name;
+  const fs::path dir = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -64,4 +65,4 @@ TEST(AtomicWrite, FailureLeavesTheOldFileAndNoTemporary) {
 }
 
 }  // namespace
-}  // namespace ftc::codegen
+}  // namespace ftc::io

@@ -13,8 +13,8 @@
 
 #include <string>
 
-namespace ftc::codegen {
+namespace ftc::io {
 
 void WriteFileAtomically(const std::string& path, const std::string& text);
 
-}  // namespace ftc::codegen
+}  // namespace ftc::io

@@ -1,4 +1,4 @@
-#include "codegen/atomic_write.h"
+#include "synth/io/atomic_write.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -9,7 +9,7 @@
 #include <system_error>
 #include <vector>
 
-namespace ftc::codegen {
+namespace ftc::io {
 namespace {
 
 [[noreturn]] void Fail(int err, const std::string& what, const std::string& path) {
@@ -66,4 +66,4 @@ void WriteFileAtomically(const std::string& path, const std::string& text) {
   }
 }
 
-}  // namespace ftc::codegen
+}  // namespace ftc::io
