@@ -118,6 +118,11 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o) {
   }
   // Files are written only for a feasible design (stable at every design point, hard goals
   // met): never a header with gains that fail the stability check. Each write is atomic.
+  // What was written is listed after the tables (not in --json mode, whose output is one
+  // JSON object).
+  auto wrote = [&](const std::string& what) {
+    if (!o.json) out.text += "wrote " + what + "\n";
+  };
   if (s.feasible) {
     if (!o.gains_out.empty()) Write(o.gains_out, GainsYaml(s.schedule, config.name));
     if (!config.header_path.empty()) {
@@ -129,20 +134,20 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o) {
         throw io::InputError(config.file, 0, "", "", std::string("cannot generate the header: ") + e.what());
       }
       Write(config.header_path, header);
-      out.text += "wrote " + config.header_path + "\n";
+      wrote(config.header_path);
     }
     if (!config.report_path.empty()) {
       io::Json j = report::EvaluationJson(e);
       j["feasible"] = s.feasible;
       j["gains"] = GainsJson(s.schedule);
       Write(config.report_path, j.Dump(2) + "\n");
-      out.text += "wrote " + config.report_path + "\n";
+      wrote(config.report_path);
     }
     if (!o.report_dir.empty()) {
       const auto stems = report::WriteReportPlots(config, s.schedule, o.report_dir);
-      out.text += fmt::format("wrote {} plots (PNG and SVG) to {}\n", stems.size(), o.report_dir);
+      wrote(fmt::format("{} plots (PNG and SVG) to {}", stems.size(), o.report_dir));
     }
-  } else {
+  } else if (!o.json) {
     out.text += "no files written: the design is not feasible\n";
   }
   return out;

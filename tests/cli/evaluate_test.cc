@@ -96,5 +96,18 @@ TEST(CliSynthesize, BadConfigIsExit2AndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "out"));
 }
 
+TEST(CliSynthesize, JsonIsOneObjectAndFilesAreWritten) {
+  const TempDir dir("cli_synth_json");
+  const auto r = RunCommand(kExe + " --config " + kRoot + "/models/hexa.yaml --quiet --json " +
+                            "--output-dir " + dir.path().string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const YAML::Node j = YAML::Load(r.out);  // the whole of stdout parses as one object
+  EXPECT_TRUE(j["feasible"].as<bool>());
+  EXPECT_EQ(j["loops"]["x_pitch"]["table3"].size(), 8u);
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "hexa.hpp"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "report.json"));
+  EXPECT_EQ(r.err, "");  // --quiet
+}
+
 }  // namespace
 }  // namespace ftc
