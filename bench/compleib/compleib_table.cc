@@ -1,7 +1,7 @@
 // Reproduces the README table "Benchmark: COMPleib": static-output-feedback H-infinity
 // synthesis (benchmark::SolveSof, the defaults of `ftcsynth sof`) on every plant of the
 // COMPleib export, side by side with HIFOO 3.5's norms and wall times from
-// hifoo_reference.txt (../shared/compleib). Prints a Markdown table and the totals.
+// hifoo_reference.txt (bench/compleib/data). Prints a Markdown table and the totals.
 //
 //   compleib_table [--plants FILE] [--reference FILE] [--starts N] [--grid N] [--threads T]
 //                  [--solver slsqp|ipopt] [--seed S] [--order K] [--scale X]
@@ -59,8 +59,8 @@ std::map<std::string, Reference> LoadReference(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string plants_path = FTC_SOURCE_DIR "/../shared/compleib/plants.json";
-  std::string reference_path = FTC_SOURCE_DIR "/../shared/compleib/hifoo_reference.txt";
+  std::string plants_path = FTC_SOURCE_DIR "/bench/compleib/data/plants.json";
+  std::string reference_path = FTC_SOURCE_DIR "/bench/compleib/data/hifoo_reference.txt";
   ftc::benchmark::SofOptions options;
   std::string only;  // one plant
   for (int i = 1; i + 1 < argc; i += 2) {

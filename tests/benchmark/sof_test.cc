@@ -14,7 +14,7 @@
 namespace ftc::benchmark {
 namespace {
 
-const std::string kPlants = FTC_SOURCE_DIR "/../shared/compleib/plants.json";
+const std::string kPlants = FTC_SOURCE_DIR "/bench/compleib/data/plants.json";
 
 LftPlant Plant(const std::string& name) {
   for (auto& p : LoadPlantsFile(kPlants)) {
@@ -24,7 +24,8 @@ LftPlant Plant(const std::string& name) {
   return {};
 }
 
-// HIFOO 3.5's static-output-feedback norms, ../shared/compleib/hifoo_reference.txt (HIFOO 3.501,
+// HIFOO 3.5 static-output-feedback norms, bench/compleib/data/hifoo_reference.txt (a copy
+// of ../shared/compleib; HIFOO 3.501,
 // 3 random starts, seed 1, GNU Octave 7.3): AC2 0.1114893, HE1 0.15394412, REA1 0.9020322.
 struct Reference {
   const char* name;
