@@ -16,6 +16,7 @@
 
 #include "synth/lti/frequency_response.h"
 #include "synth/lti/hinf_norm.h"
+#include "tests/testing/random_matrix.h"
 
 namespace {
 
@@ -28,13 +29,7 @@ constexpr double kAgreementRel = 1e-8;  // the issue's acceptance against AB13DD
 // Random stable system: A = N / sqrt(n) shifted so that its spectral abscissa is -0.1.
 StateSpace RandomStable(int n, int nu, int ny, unsigned seed, bool with_d) {
   std::mt19937 rng(seed);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  auto rand = [&](int r, int c) {
-    Eigen::MatrixXd M(r, c);
-    for (int i = 0; i < r; ++i)
-      for (int j = 0; j < c; ++j) M(i, j) = normal(rng);
-    return M;
-  };
+  auto rand = [&](int r, int c) { return ftc::testing::RandomNormal(rng, r, c); };
   Eigen::MatrixXd A = rand(n, n) / std::sqrt(static_cast<double>(n));
   const double abscissa = A.eigenvalues().real().maxCoeff();
   A -= (abscissa + 0.1) * Eigen::MatrixXd::Identity(n, n);

@@ -3,20 +3,19 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <mutex>
 #include <random>
 #include <stdexcept>
-#include <thread>
 
 #include "synth/goals/goal.h"
 #include "synth/goals/pole_goal.h"
 #include "synth/lti/frequency_response.h"
 #include "synth/lti/hinf_norm.h"
 #include "synth/lti/poles.h"
+#include "synth/tuner/parallel_for.h"
 #include "synth/tuner/tuner.h"
 
 namespace ftc::benchmark {
@@ -231,21 +230,8 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
     }
     results[s] = tuner::Tune(p, to);
   };
-  const int threads = std::max(
-      1, std::min(static_cast<int>(starts.size()),
-                  options.threads > 0 ? options.threads
-                                      : static_cast<int>(std::thread::hardware_concurrency())));
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t s = next++; s < starts.size(); s = next++) run(s);
-  };
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
+  tuner::ParallelFor(static_cast<int>(starts.size()), options.threads,
+                     [&](int s) { run(static_cast<std::size_t>(s)); });
 
   std::size_t best = 0;
   for (std::size_t s = 1; s < results.size(); ++s) {

@@ -3,12 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <mutex>
 #include <random>
 #include <stdexcept>
-#include <thread>
+
+#include "synth/tuner/parallel_for.h"
 
 namespace ftc::tuner {
 namespace {
@@ -141,25 +141,11 @@ TunerResult Tune(const TuningProblem& problem, const TunerOptions& options) {
   const std::vector<Eigen::VectorXd> starts = StartPoints(problem, options);
   TunerResult result;
   result.starts.resize(starts.size());
-  const int threads = std::max(
-      1, std::min(static_cast<int>(starts.size()),
-                  options.threads > 0 ? options.threads
-                                      : static_cast<int>(std::thread::hardware_concurrency())));
   std::mutex progress_mutex;
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    for (int s = next++; s < static_cast<int>(starts.size()); s = next++) {
-      result.starts[static_cast<std::size_t>(s)] =
-          RunStart(problem, s, starts[static_cast<std::size_t>(s)], options, progress_mutex);
-    }
-  };
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
+  ParallelFor(static_cast<int>(starts.size()), options.threads, [&](int s) {
+    result.starts[static_cast<std::size_t>(s)] =
+        RunStart(problem, s, starts[static_cast<std::size_t>(s)], options, progress_mutex);
+  });
   int best = 0;
   for (int s = 1; s < static_cast<int>(starts.size()); ++s) {
     if (Better(result.starts[static_cast<std::size_t>(s)].certified,

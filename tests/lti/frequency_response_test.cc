@@ -1,4 +1,5 @@
 #include "synth/lti/frequency_response.h"
+#include "tests/testing/random_matrix.h"
 
 #include <gtest/gtest.h>
 
@@ -18,13 +19,7 @@ using cd = std::complex<double>;
 
 StateSpace RandomSystem(int n, int nu, int ny, unsigned seed) {
   std::mt19937 rng(seed);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  auto rand = [&](int r, int c) {
-    Eigen::MatrixXd M(r, c);
-    for (int i = 0; i < r; ++i)
-      for (int j = 0; j < c; ++j) M(i, j) = normal(rng);
-    return M;
-  };
+  auto rand = [&](int r, int c) { return testing::RandomNormal(rng, r, c); };
   return StateSpace::Make(rand(n, n), rand(n, nu), rand(ny, n), rand(ny, nu));
 }
 

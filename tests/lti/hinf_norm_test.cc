@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "synth/lti/frequency_response.h"
+#include "tests/testing/random_matrix.h"
 
 namespace ftc::lti {
 namespace {
@@ -32,13 +33,7 @@ StateSpace SecondOrder(double zeta, double w0) {
 // Random stable system: A = random - (spectral abscissa + margin) I.
 StateSpace RandomStable(int n, int nu, int ny, unsigned seed, bool with_d) {
   std::mt19937 rng(seed);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  auto rand = [&](int r, int c) {
-    Eigen::MatrixXd M(r, c);
-    for (int i = 0; i < r; ++i)
-      for (int j = 0; j < c; ++j) M(i, j) = normal(rng);
-    return M;
-  };
+  auto rand = [&](int r, int c) { return testing::RandomNormal(rng, r, c); };
   Eigen::MatrixXd A = rand(n, n);
   const double abscissa = A.eigenvalues().real().maxCoeff();
   A -= (abscissa + 0.1) * Eigen::MatrixXd::Identity(n, n);
