@@ -1,20 +1,12 @@
-// sim/airframes.cc - the airframe registry: one line per generated header.
+// sim/airframes.cc - the airframe registry: one entry per header in generated/.
 //
-// To add an airframe: generate its header into generated/ (README, "Adding an airframe"),
-// include it below and add one FTC_SIM_AIRFRAME(namespace) line; scenarios then name it by its
-// config name (the header's kName).
+// No C++ here knows an airframe's name: CMake lists generated/*.hpp at configure time (a
+// CONFIGURE_DEPENDS glob, so a new header is picked up by the next build) and writes
+// airframe_registry.inc with one `#include` and one FTC_SIM_AIRFRAME(namespace) line per header
+// (sim/CMakeLists.txt). Scenarios name an airframe by its config name (the header's kName,
+// which is also its namespace under ftc_generated and its file stem).
 #include "sim/airframes.h"
 
-#include "generated/hexa.hpp"
-#include "generated/hexa_nnppnp.hpp"
-#include "generated/octo.hpp"
-#include "generated/paper_hexa.hpp"
-#include "generated/paper_hexa_nnppnp.hpp"
-#include "generated/paper_octo.hpp"
-#include "generated/paper_quad.hpp"
-#include "generated/paper_quad_x.hpp"
-#include "generated/quad.hpp"
-#include "generated/quad_x.hpp"
 #include "sim/run_impl.h"
 
 #define FTC_SIM_AIRFRAME(ns)                                                      \
@@ -24,20 +16,16 @@
         &RunWithAirframe<ftc_generated::ns::Airframe>                             \
   }
 
+// The includes of the generated headers (FTC_SIM_REGISTRY_INCLUDES), then the list.
+#define FTC_SIM_REGISTRY_INCLUDES
+#include "airframe_registry.inc"
+#undef FTC_SIM_REGISTRY_INCLUDES
+
 namespace ftc::sim {
 
 const std::vector<AirframeEntry>& Airframes() {
   static const std::vector<AirframeEntry> kAirframes = {
-      FTC_SIM_AIRFRAME(hexa),
-      FTC_SIM_AIRFRAME(hexa_nnppnp),
-      FTC_SIM_AIRFRAME(quad),
-      FTC_SIM_AIRFRAME(quad_x),
-      FTC_SIM_AIRFRAME(octo),
-      FTC_SIM_AIRFRAME(paper_hexa),
-      FTC_SIM_AIRFRAME(paper_hexa_nnppnp),
-      FTC_SIM_AIRFRAME(paper_quad),
-      FTC_SIM_AIRFRAME(paper_quad_x),
-      FTC_SIM_AIRFRAME(paper_octo),
+#include "airframe_registry.inc"
   };
   return kAirframes;
 }

@@ -4,12 +4,29 @@ ftc_add_test(cli_lti_test SOURCES lti_test.cc LIBS yaml-cpp)
 target_compile_definitions(cli_lti_test PRIVATE FTCSYNTH_EXE="$<TARGET_FILE:ftcsynth>")
 add_dependencies(cli_lti_test ftcsynth)
 
-# The committed headers of every design configuration are what ftcsynth produces now.
-foreach(config hexa hexa_nnppnp quad quad_x octo)
+# The committed headers of every design configuration are what ftcsynth produces now: every
+# models/*.yaml whose `output: header:` names a file in generated/ gets one test (the list is
+# re-globbed at every build, so a new airframe's configuration is checked without editing this).
+file(GLOB ftc_design_configs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.yaml)
+list(SORT ftc_design_configs)
+foreach(config_file ${ftc_design_configs})
+  file(STRINGS ${config_file} header_lines REGEX "^[ ]+header:[ ]*[^ #]+")
+  if(NOT header_lines)
+    continue()
+  endif()
+  list(GET header_lines 0 header_line)
+  string(REGEX REPLACE "^[ ]+header:[ ]*([^ #]+).*$" "\\1" header_rel "${header_line}")
+  get_filename_component(config_dir ${config_file} DIRECTORY)
+  get_filename_component(header ${header_rel} ABSOLUTE BASE_DIR ${config_dir})
+  get_filename_component(header_dir ${header} DIRECTORY)
+  if(NOT header_dir STREQUAL "${PROJECT_SOURCE_DIR}/generated")
+    continue()
+  endif()
+  get_filename_component(config ${config_file} NAME_WE)
   add_test(NAME generated_${config}_up_to_date
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftcsynth>
-                   -DCONFIG=${PROJECT_SOURCE_DIR}/models/${config}.yaml
-                   -DEXPECTED=${PROJECT_SOURCE_DIR}/generated/${config}.hpp
+                   -DCONFIG=${config_file}
+                   -DEXPECTED=${header}
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated_check/${config}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake)
   set_tests_properties(generated_${config}_up_to_date PROPERTIES TIMEOUT 600)

@@ -25,11 +25,13 @@ TEST(FtcLaw, Equations13To17) {
   ftc::FtcLaw<double> law;
   law.reset({0.4, -0.3, 2.0, 0.5});
   const ftc::LawOutput<double> o = law.compute(k, s, 9.81);
-  // Independent evaluation: outer loop as a vector, rotation as a matrix product.
-  const double ui[2] = {k.kix * 0.4 - k.kx * 0.3 - k.kxd * 0.05,
-                        k.kiy * -0.3 - k.ky * -0.2 - k.kyd * 0.1};
+  // Independent evaluation: eq. (16) as a matrix product on the outer loop's signals (position,
+  // velocity, integrators; the erratum in ftc_law.h), then eq. (15) per axis with its gains.
   const double R[2][2] = {{std::cos(0.7), std::sin(0.7)}, {-std::sin(0.7), std::cos(0.7)}};
-  const double ub[2] = {R[0][0] * ui[0] + R[0][1] * ui[1], R[1][0] * ui[0] + R[1][1] * ui[1]};
+  auto rot = [&](double a, double b, int row) { return R[row][0] * a + R[row][1] * b; };
+  const double ub[2] = {
+      k.kix * rot(0.4, -0.3, 0) - k.kx * rot(0.3, -0.2, 0) - k.kxd * rot(0.05, 0.1, 0),
+      k.kiy * rot(0.4, -0.3, 1) - k.ky * rot(0.3, -0.2, 1) - k.kyd * rot(0.05, 0.1, 1)};
   EXPECT_NEAR(o.vbar[0], 9.81 + k.kiz * 2.0 - k.kz * 1.1 - k.kzd * -0.2, kTightD);   // (13)
   EXPECT_NEAR(o.vbar[3], k.kipsi * 0.5 - k.kpsi * 0.7 - k.kr * 0.05, kTightD);       // (14)
   EXPECT_NEAR(o.uxb, ub[0], kTightD);                                                // (15-16)
@@ -45,10 +47,43 @@ TEST(FtcLaw, YawRotationQuarterTurn) {
   ftc::FtcLaw<double> law;
   law.reset({1.0, 2.0, 0.0, 0.0});
   const auto o = law.compute(k, s, 9.81);
-  const double uxi = k.kix * 1.0 - k.kx * s.pos[0] - k.kxd * s.vel[0];
-  const double uyi = k.kiy * 2.0 - k.ky * s.pos[1] - k.kyd * s.vel[1];
-  EXPECT_NEAR(o.uxb, uyi, kTightD);  // body x points along inertial y
-  EXPECT_NEAR(o.uyb, -uxi, kTightD);
+  // Body x points along inertial y, body y along inertial -x; each axis keeps its own gains.
+  EXPECT_NEAR(o.uxb, k.kix * 2.0 - k.kx * s.pos[1] - k.kxd * s.vel[1], kTightD);
+  EXPECT_NEAR(o.uyb, k.kiy * -1.0 - k.ky * -s.pos[0] - k.kyd * -s.vel[0], kTightD);
+}
+
+TEST(FtcLaw, EquivariantUnderYaw) {
+  // The property eq. (16) exists for: a vehicle at yaw psi gets the same body-frame commands as
+  // a copy at yaw 0 whose position, velocity and integrators are the originals rotated into the
+  // yaw-aligned frame. The printed command rotation violates this because K_y < 0 < K_x
+  // (y-roll is designed on yddot = -g phi); this test failed with it. Tolerance: 1e-12 relative
+  // to the command size (a handful of products of O(100) gains and O(1) signals).
+  const auto k = some_gains();
+  ASSERT_LT(k.ky, 0.0);
+  ASSERT_GT(k.kx, 0.0);
+  for (double psi : {0.3, -1.2, 1.5707963267948966, 2.9, -3.1}) {
+    const double c = std::cos(psi), sn = std::sin(psi);
+    auto s = some_state();
+    s.euler[2] = psi;
+    const double xi[2] = {0.4, -0.3};
+    ftc::FtcLaw<double> law;
+    law.reset({xi[0], xi[1], 2.0, 0.5});
+    ftc::VehicleState<double> sb = s;
+    sb.pos[0] = c * s.pos[0] + sn * s.pos[1];
+    sb.pos[1] = -sn * s.pos[0] + c * s.pos[1];
+    sb.vel[0] = c * s.vel[0] + sn * s.vel[1];
+    sb.vel[1] = -sn * s.vel[0] + c * s.vel[1];
+    sb.euler[2] = 0.0;
+    ftc::FtcLaw<double> law_b;
+    law_b.reset({c * xi[0] + sn * xi[1], -sn * xi[0] + c * xi[1], 2.0, 0.5});
+    const auto o = law.compute(k, s, 9.81);
+    const auto ob = law_b.compute(k, sb, 9.81);
+    const double scale = 1.0 + std::fabs(ob.uxb) + std::fabs(ob.uyb);
+    EXPECT_NEAR(o.uxb, ob.uxb, 1e-12 * scale) << "psi " << psi;
+    EXPECT_NEAR(o.uyb, ob.uyb, 1e-12 * scale) << "psi " << psi;
+    EXPECT_NEAR(o.vbar[1], ob.vbar[1], 1e-12 * scale) << "psi " << psi;
+    EXPECT_NEAR(o.vbar[2], ob.vbar[2], 1e-12 * scale) << "psi " << psi;
+  }
 }
 
 TEST(FtcLaw, IntegratorsAndYawWrap) {

@@ -6,10 +6,24 @@
 //        u_y^i = K_iy int(y_r - y) dt - K_y y - K_ydot ydot
 //   (16) [u_x^b; u_y^b] = [cos psi, sin psi; -sin psi, cos psi] [u_x^i; u_y^i]
 //   (17) L_bar = u_y^b - K_phi phi - K_p p ,   M_bar = u_x^b - K_theta theta - K_q q
+//
+// Erratum, eq. (16): the rotation is applied to the outer loop's SIGNALS, not to its commands.
+// With R^T = [cos psi, sin psi; -sin psi, cos psi] (inertial -> yaw-aligned frame):
+//   [x_b; y_b] = R^T [x; y],  [xdot_b; ydot_b] = R^T [xdot; ydot],  [xi_xb; xi_yb] = R^T [xi_x; xi_y]
+//   u_x^b = K_ix xi_xb - K_x x_b - K_xdot xdot_b ,   u_y^b = K_iy xi_yb - K_y y_b - K_ydot ydot_b
+// The two readings agree when the x-pitch and y-roll loops have the same gains. They do not: the
+// y-roll loop is designed on yddot = -g phi (eq. 8) and so has K_y, K_ydot, K_iy < 0, while the
+// x-pitch loop (xddot = g theta, eq. 9) has positive gains; eq. (16) as printed then feeds the
+// x command with the wrong sign into the other axis and the position loop is unstable at
+// psi near +-pi/2 (seen in sim: hover at psi_r = 0.5 with a rotor fault crashed). The paper flies
+// only psi_r = 0, where both readings coincide. tests/runtime/ftc_law_test.cc checks that the
+// law is equivariant under yaw (the same body commands for a rotated copy of the state).
+//
 // State: position/velocity in the inertial ENU frame, Euler angles (roll, pitch, yaw), body rates
-// (FLU). The reference enters through the integrators only, exactly as printed. The yaw error in
-// the integrator is wrapped to [-pi, pi]; the -K_psi psi term uses psi as given (the paper's law
-// is designed for small yaw, section 3.4).
+// (FLU). The reference enters through the integrators only, exactly as printed. The integrators
+// integrate the inertial errors (x_r - x, y_r - y, ...) and are rotated with the positions. The
+// yaw error in the integrator is wrapped to [-pi, pi]; the -K_psi psi term uses psi as given (the
+// paper's law is designed for small yaw, section 3.4).
 //
 // Integrators are advanced by forward Euler at the end of the step (integrate()), with
 // conditional anti-windup: an integrator is frozen when its increment would push a saturated
@@ -65,8 +79,14 @@ class FtcLaw {
   /// given position and yaw with zero velocity and attitude, for the gains k.
   static Integrators hold_position(const LoopGains<S>& k, const VehicleState<S>& s) {
     Integrators xi{};
-    xi.ex = k.kix != S(0) ? k.kx * s.pos[0] / k.kix : S(0);
-    xi.ey = k.kiy != S(0) ? k.ky * s.pos[1] / k.kiy : S(0);
+    // u^b = 0 at rest: xi_b = diag(K_x / K_ix, K_y / K_iy) p_b, then xi = R xi_b.
+    const S c = std::cos(s.euler[2]), sn = std::sin(s.euler[2]);
+    const S pxb = c * s.pos[0] + sn * s.pos[1];
+    const S pyb = -sn * s.pos[0] + c * s.pos[1];
+    const S xixb = k.kix != S(0) ? k.kx * pxb / k.kix : S(0);
+    const S xiyb = k.kiy != S(0) ? k.ky * pyb / k.kiy : S(0);
+    xi.ex = c * xixb - sn * xiyb;
+    xi.ey = sn * xixb + c * xiyb;
     xi.ez = k.kiz != S(0) ? k.kz * s.pos[2] / k.kiz : S(0);
     xi.epsi = k.kipsi != S(0) ? k.kpsi * s.euler[2] / k.kipsi : S(0);
     return xi;
@@ -78,11 +98,13 @@ class FtcLaw {
     const S psi = s.euler[2];
     o.vbar[0] = g + k.kiz * xi_.ez - k.kz * s.pos[2] - k.kzd * s.vel[2];              // (13)
     o.vbar[3] = k.kipsi * xi_.epsi - k.kpsi * psi - k.kr * s.rates[2];                // (14)
-    const S uxi = k.kix * xi_.ex - k.kx * s.pos[0] - k.kxd * s.vel[0];               // (15)
-    const S uyi = k.kiy * xi_.ey - k.ky * s.pos[1] - k.kyd * s.vel[1];               // (15)
     const S c = std::cos(psi), sn = std::sin(psi);
-    o.uxb = c * uxi + sn * uyi;                                                       // (16)
-    o.uyb = -sn * uxi + c * uyi;                                                      // (16)
+    // (16), applied to the signals (erratum above): inertial -> yaw-aligned frame.
+    const S xb = c * s.pos[0] + sn * s.pos[1], yb = -sn * s.pos[0] + c * s.pos[1];
+    const S vxb = c * s.vel[0] + sn * s.vel[1], vyb = -sn * s.vel[0] + c * s.vel[1];
+    const S ixb = c * xi_.ex + sn * xi_.ey, iyb = -sn * xi_.ex + c * xi_.ey;
+    o.uxb = k.kix * ixb - k.kx * xb - k.kxd * vxb;                                   // (15)
+    o.uyb = k.kiy * iyb - k.ky * yb - k.kyd * vyb;                                   // (15)
     o.vbar[1] = o.uyb - k.kphi * s.euler[0] - k.kp * s.rates[0];                      // (17)
     o.vbar[2] = o.uxb - k.ktheta * s.euler[1] - k.kq * s.rates[1];                    // (17)
     return o;
@@ -101,8 +123,10 @@ class FtcLaw {
     // Effect of each increment on [T_bar L_bar M_bar N_bar] (derivatives of eqs. 13-17).
     const S wz = k.kiz * dz * deficit_norm[0];
     const S wpsi = k.kipsi * dpsi * deficit_norm[3];
-    const S wx = k.kix * dx * (-sn * deficit_norm[1] + c * deficit_norm[2]);
-    const S wy = k.kiy * dy * (c * deficit_norm[1] + sn * deficit_norm[2]);
+    // dxi_x enters u_x^b with K_ix cos psi and u_y^b with -K_iy sin psi; dxi_y with K_ix sin psi
+    // and K_iy cos psi (L_bar = u_y^b + ..., M_bar = u_x^b + ...).
+    const S wx = dx * (-sn * k.kiy * deficit_norm[1] + c * k.kix * deficit_norm[2]);
+    const S wy = dy * (c * k.kiy * deficit_norm[1] + sn * k.kix * deficit_norm[2]);
     bool frozen = false;
     if (wx > S(0)) frozen = true; else xi_.ex += dx;
     if (wy > S(0)) frozen = true; else xi_.ey += dy;
