@@ -9,4 +9,7 @@ ftc_add_test(lti_step_response_test SOURCES step_response_test.cc LIBS ftc::lti)
 ftc_add_test(lti_margins_test SOURCES margins_test.cc LIBS ftc::lti)
 # Comparison with GNU Octave's control package (SLICOT) on random systems; the reference
 # numbers are committed in tests/lti/reference/, made by tests/lti/reference/make_reference.m.
-ftc_add_test(lti_octave_reference_test SOURCES octave_reference_test.cc LIBS ftc::lti yaml-cpp)
+# About 300 cases share the parse of a 1.2 MB JSON file: one ctest (0.8 s) rather than one
+# process per case (0.6 s each); a failure still names the case in the output.
+ftc_add_test(lti_octave_reference_test ONE_CTEST SOURCES octave_reference_test.cc
+             LIBS ftc::lti yaml-cpp)

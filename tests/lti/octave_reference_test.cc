@@ -299,6 +299,15 @@ std::string Str(std::complex<double> z) {
   return os.str();
 }
 
+// Indices of the systems satisfying pred (the reference they carry).
+template <typename Pred>
+std::vector<size_t> SystemsWhere(Pred pred) {
+  std::vector<size_t> idx;
+  for (size_t i = 0; i < Systems().cases.size(); ++i)
+    if (pred(Systems().cases[i])) idx.push_back(i);
+  return idx;
+}
+
 // ------------------------------------------------------------------ data sanity
 TEST(OctaveReferenceData, SystemsLoaded) {
   const auto& s = Systems();
@@ -307,6 +316,11 @@ TEST(OctaveReferenceData, SystemsLoaded) {
   int siso = 0;
   for (const auto& c : s.cases) siso += c.sys.IsSiso() ? 1 : 0;
   EXPECT_GE(siso, 20);
+  // The per-quantity suites run over these (the committed file has 60, 31 and 14): a reference
+  // file that lost them would otherwise pass with nothing compared.
+  EXPECT_GE(SystemsWhere([](const SystemCase& c) { return c.has_lyap; }).size(), 60u);
+  EXPECT_GE(SystemsWhere([](const SystemCase& c) { return c.has_step; }).size(), 31u);
+  EXPECT_GE(SystemsWhere([](const SystemCase& c) { return c.has_margins; }).size(), 14u);
 }
 
 TEST(OctaveReferenceData, PlacementLoaded) {
@@ -320,6 +334,12 @@ class OctaveSystem : public ::testing::TestWithParam<size_t> {
  protected:
   const SystemCase& C() const { return Systems().cases[GetParam()]; }
 };
+// The systems that have a Lyapunov (stable), step (stable SISO) or margin (loop transfer)
+// reference: these suites are instantiated only over them, so nothing is skipped.
+class OctaveLyapunov : public OctaveSystem {};
+class OctaveStep : public OctaveSystem {};
+class OctaveMargins : public OctaveSystem {};
+
 
 // Reference: norm (sys, inf, 1e-12), SLICOT AB13DD.
 TEST_P(OctaveSystem, HinfNorm) {
@@ -389,9 +409,9 @@ TEST_P(OctaveSystem, Damp) {
 }
 
 // Reference: lyap (A', Q), SLICOT SB03MD.
-TEST_P(OctaveSystem, Lyapunov) {
+TEST_P(OctaveLyapunov, Solution) {
   const SystemCase& c = C();
-  if (!c.has_lyap) GTEST_SKIP() << "unstable: no Lyapunov reference";
+  ASSERT_TRUE(c.has_lyap) << c.id;
   const Eigen::MatrixXd& A = c.sys.A;
   const Eigen::MatrixXd X = SolveContinuousLyapunov(A, c.Q);
   const double rel = (X - c.X).norm() / c.X.norm();
@@ -403,9 +423,9 @@ TEST_P(OctaveSystem, Lyapunov) {
 }
 
 // Reference: step (sys, t).
-TEST_P(OctaveSystem, Step) {
+TEST_P(OctaveStep, Response) {
   const SystemCase& c = C();
-  if (!c.has_step) GTEST_SKIP() << "no step reference (MIMO or unstable)";
+  ASSERT_TRUE(c.has_step) << c.id;
   const StepResponse s = Step(c.sys, c.t_final, c.n_points);
   ASSERT_EQ(s.t.size(), c.t.size()) << c.id;
   ASSERT_EQ(s.y.size(), c.y.size()) << c.id;
@@ -424,9 +444,9 @@ TEST_P(OctaveSystem, Step) {
 }
 
 // Reference: [gm, pm, wg, wp] = margin (L).
-TEST_P(OctaveSystem, Margins) {
+TEST_P(OctaveMargins, GainAndPhase) {
   const SystemCase& c = C();
-  if (!c.has_margins) GTEST_SKIP() << "not a loop-transfer case";
+  ASSERT_TRUE(c.has_margins) << c.id;
   const LoopMargins m = ComputeMargins(c.sys);
   EXPECT_TRUE(m.closed_loop_stable) << c.id;
   if (std::isinf(c.gm)) {
@@ -451,6 +471,18 @@ std::string SystemName(const ::testing::TestParamInfo<size_t>& info) {
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(OctaveSystem);
 INSTANTIATE_TEST_SUITE_P(Octave, OctaveSystem,
                          ::testing::Range<size_t>(0, Systems().cases.size()), SystemName);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(OctaveLyapunov);
+INSTANTIATE_TEST_SUITE_P(Octave, OctaveLyapunov,
+                         ::testing::ValuesIn(SystemsWhere([](const SystemCase& c) { return c.has_lyap; })),
+                         SystemName);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(OctaveStep);
+INSTANTIATE_TEST_SUITE_P(Octave, OctaveStep,
+                         ::testing::ValuesIn(SystemsWhere([](const SystemCase& c) { return c.has_step; })),
+                         SystemName);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(OctaveMargins);
+INSTANTIATE_TEST_SUITE_P(Octave, OctaveMargins,
+                         ::testing::ValuesIn(SystemsWhere([](const SystemCase& c) { return c.has_margins; })),
+                         SystemName);
 
 // ------------------------------------------------------------------ pole placement
 class OctavePlacement : public ::testing::TestWithParam<size_t> {
