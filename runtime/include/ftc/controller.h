@@ -16,14 +16,18 @@
 // Bad-input policy (documented contract, style.md):
 //   * a NaN/inf in the state or the reference: nothing is updated, the output is the last safe
 //     command (the hover command before the first good step), the step returns
-//     kNonFiniteState / kNonFiniteReference (errors, ok() == false);
+//     kNonFiniteState / kNonFiniteReference (errors, ok() == false); the same for a finite
+//     entry beyond kMaxInputMagnitude (1e6 m, m/s, rad, rad/s: a sensor glitch, not a
+//     multicopter), kInputOutOfRange, since products of such values with the gains overflow;
 //   * LAE/LVE outside [0, 1]: clamped, kGammaClamped (warning); NaN/inf LAE: previous value
 //     kept, kNonFiniteGamma (warning); NaN/inf rotor speed: that rotor's FDD is held,
 //     kNonFiniteMeasurement (warning);
-//   * a non-finite computed command (cannot happen with finite inputs and a valid header):
-//     last safe command, MRAC reset, kInternalNonFinite (error);
+//   * a non-finite computed command or virtual input (cannot happen with accepted inputs and a
+//     valid header): last safe command, MRAC reset, integrators not advanced, kInternalNonFinite
+//     (error);
 //   * an invalid configuration (dt not finite or <= 0): hover command, kBadConfig (error).
-// The output Command is written on every call and always holds finite thrusts within the limits.
+// The output Command is written on every call and always holds finite thrusts within the limits
+// (the filtered thrust is clamped to them: the convex combination can round one ulp outside).
 // No heap, no exceptions, no virtual calls: everything is stored in the object.
 #pragma once
 
@@ -81,6 +85,8 @@ class Controller {
  public:
   static constexpr int N = AF::kNumRotors;
   using Cmd = Command<S, N>;
+  /// States and references with an entry beyond this magnitude are rejected (kInputOutOfRange).
+  static constexpr S kMaxInputMagnitude = S(1e6);
 
   explicit Controller(const ControllerConfig<S>& cfg = ControllerConfig<S>())
       : cfg_(cfg),
@@ -167,6 +173,17 @@ class Controller {
     return all_finite(s.pos) && all_finite(s.vel) && all_finite(s.euler) && all_finite(s.rates);
   }
   static bool finite_ref(const Reference<S>& r) { return all_finite(r.pos) && std::isfinite(r.yaw); }
+  static bool bounded(const S (&x)[3]) {
+    for (int k = 0; k < 3; ++k)
+      if (!(std::fabs(x[k]) <= kMaxInputMagnitude)) return false;
+    return true;
+  }
+  static bool bounded_state(const VehicleState<S>& s) {
+    return bounded(s.pos) && bounded(s.vel) && bounded(s.euler) && bounded(s.rates);
+  }
+  static bool bounded_ref(const Reference<S>& r) {
+    return bounded(r.pos) && std::fabs(r.yaw) <= kMaxInputMagnitude;
+  }
 
   void make_hover() {
     const S v[4] = {static_cast<S>(AF::kMass) * g_, S(0), S(0), S(0)};
@@ -192,6 +209,7 @@ class Controller {
     }
     if (!finite_state(s)) st.set(StatusBit::kNonFiniteState);
     if (!finite_ref(r)) st.set(StatusBit::kNonFiniteReference);
+    if (st.ok() && !(bounded_state(s) && bounded_ref(r))) st.set(StatusBit::kInputOutOfRange);
     if (!st.ok()) {
       out = last_;
       have_prev_ = false;
@@ -229,7 +247,8 @@ class Controller {
     map_.to_physical(lo.vbar, v0);
     mrac_.augment(v0, v);
 
-    // 5. Limits and allocation.
+    // 5. Limits and allocation (fmin/fmax would turn a NaN request into a limit: caught below).
+    const bool v_finite = all_finite(v) && std::isfinite(lo.uxb) && std::isfinite(lo.uyb);
     const bool vsat = clip_virtual(v, vlo_, vhi_, vdef);
     if (vsat) st.set(StatusBit::kVirtualSaturated);
     const AllocationResult<S, N> a = alloc_.allocate(v);
@@ -239,7 +258,7 @@ class Controller {
     filter_.update(a.thrust);
     Cmd c;
     for (int i = 0; i < N; ++i) {
-      c.thrust[i] = filter_.output()[i];
+      c.thrust[i] = std::fmin(std::fmax(filter_.output()[i], alloc_.thrust_min()), alloc_.thrust_max());
       c.rotor_speed[i] = std::sqrt(std::fmax(c.thrust[i], S(0)) / kt_);
       c.lae[i] = lae_[i];
     }
@@ -247,7 +266,7 @@ class Controller {
       c.virtual_input[j] = v[j];
       c.lve[j] = lve[j];
     }
-    if (!all_finite(c.thrust)) {
+    if (!v_finite || !all_finite(filter_.output())) {
       st.set(StatusBit::kInternalNonFinite);
       filter_.reset(last_.thrust);
       mrac_.reset(mrac_state(s));

@@ -18,6 +18,7 @@ enum class StatusBit : std::uint32_t {
   kInternalNonFinite = 1u << 2,    ///< a computed command was not finite (adaptation reset).
   kSingular = 1u << 3,             ///< a matrix factorisation failed (result left unchanged).
   kBadConfig = 1u << 4,            ///< invalid controller configuration (hover command held).
+  kInputOutOfRange = 1u << 5,      ///< a state/reference entry beyond kMaxInputMagnitude.
   // --- warnings: degraded but defined result ---
   kGammaClamped = 1u << 8,         ///< an LAE/LVE value outside [0, 1] was clamped.
   kNonFiniteGamma = 1u << 9,       ///< a NaN/inf LAE was ignored (previous value kept).
