@@ -1,10 +1,16 @@
 // ftcsim: runs one simulation scenario (sim/scenarios/*.yaml) and prints its metrics. Parses
-// arguments and calls the library (sim/run.h). Exit status: 0 the run was simulated (whatever
-// its verdict), 2 bad input (command line, scenario file, or an --out directory that cannot be
-// written), reported as one line on stderr; 3 an internal error.
+// arguments and calls the library (sim/run.h, sim/run_plots.h). Exit status: 0 the run was
+// simulated (whatever its verdict), 2 bad input (command line, scenario file, or an --out
+// directory that cannot be created or written: checked before simulating, nothing written),
+// reported as one line on stderr; 3 an internal error.
 //
 //   ftcsim --scenario sim/scenarios/case1.yaml [--controller nominal|ftc|ftc+mrac]
-//          [--out DIR] [--json]
+//          [--out DIR [--no-plots]] [--json]
+//
+// --out DIR (created when missing) writes the log DIR/STEM.csv and the plots of the run,
+// DIR/STEM_{position,attitude,motors,lve,gains}.{png,svg} and, for a circle reference,
+// DIR/STEM_path.{png,svg}, with STEM = <scenario>_<controller> ('+' written '_').
+// --no-plots writes the CSV only.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -14,9 +20,11 @@
 #include <system_error>
 
 #include "sim/run.h"
+#include "sim/run_plots.h"
 #include "sim/scenario.h"
 #include "synth/io/atomic_write.h"
 #include "synth/io/input_error.h"
+#include "synth/report/plot_writer.h"
 
 namespace {
 constexpr int kExitBadInput = 2;
@@ -26,11 +34,14 @@ constexpr int kExitInternal = 3;
 int main(int argc, char** argv) {
   CLI::App app{"ftcsim: closed-loop simulation of a fault scenario with the ftc runtime"};
   std::string scenario_path, controller, out_dir;
-  bool json = false;
+  bool json = false, no_plots = false;
   app.add_option("--scenario", scenario_path, "Scenario file, e.g. sim/scenarios/case1.yaml")
       ->required();
   app.add_option("--controller", controller, "nominal, ftc or ftc+mrac (default: the file's)");
-  app.add_option("--out", out_dir, "Directory for the CSV log (must exist)");
+  CLI::Option* out_opt = app.add_option(
+      "--out", out_dir,
+      "Directory (created when missing) for the CSV log and the PNG and SVG plots");
+  app.add_flag("--no-plots", no_plots, "With --out: write the CSV log only")->needs(out_opt);
   app.add_flag("--json", json, "Print the metrics as one JSON object");
   try {
     app.parse(argc, argv);
@@ -51,16 +62,17 @@ int main(int argc, char** argv) {
       }
       sc.controller = *k;
     }
+    // A bad --out is bad input: rejected before the run, with nothing written.
+    if (!out_dir.empty()) ftc::report::PrepareOutputFolder(out_dir);
     ftc::sim::RunOptions opt;
     opt.keep_log = !out_dir.empty();
     const ftc::sim::RunResult r = ftc::sim::RunScenario(sc, opt);
     std::string csv_path;
+    std::size_t plots = 0;
     if (!out_dir.empty()) {
-      std::string ctl = r.controller;
-      for (char& c : ctl)
-        if (c == '+') c = '_';
-      csv_path = out_dir + "/" + r.scenario + "_" + ctl + ".csv";
+      csv_path = out_dir + "/" + ftc::sim::RunStem(r) + ".csv";
       ftc::io::WriteFileAtomically(csv_path, ftc::sim::LogCsv(r));
+      if (!no_plots) plots = ftc::sim::WriteRunPlots(sc, r, out_dir).size();
     }
     if (json) {
       std::printf("%s\n", ftc::sim::MetricsJson(r).c_str());
@@ -82,6 +94,9 @@ int main(int argc, char** argv) {
       std::printf("  final position error %.4f m, max tilt %.2f deg, controller errors %ld\n",
                   m.final_position_error_m, m.max_tilt_deg, m.step_errors);
       if (!csv_path.empty()) std::printf("  log: %s\n", csv_path.c_str());
+      if (plots > 0)
+        std::printf("  plots: %s/%s_*.png and .svg (%zu figures)\n", out_dir.c_str(),
+                    ftc::sim::RunStem(r).c_str(), plots);
     }
     return 0;
   } catch (const ftc::io::InputError& e) {

@@ -24,6 +24,7 @@ constexpr int kFirstFill = 3;
 constexpr int kNumFills = 4;
 constexpr int kFirstColor = 7;
 constexpr int kNumColors = 8;
+constexpr double kSubtitleHeight = 30.0;  // pixels added above the panels by a subtitle
 
 void SetPalette() {
   plscmap0n(16);
@@ -135,6 +136,21 @@ void DrawLegend(const Panel& p) {
     symbol_numbers.push_back(0);
     symbols.push_back("");
   }
+  auto add_line = [&](const std::string& label, int color, int style, double width) {
+    opt.push_back(PL_LEGEND_LINE);
+    text.push_back(label.c_str());
+    box_colors.push_back(kBlack);
+    box_patterns.push_back(0);
+    box_scales.push_back(1.0);
+    box_widths.push_back(1.0);
+    line_colors.push_back(SeriesColor(color));
+    line_styles.push_back(std::max(1, style));
+    line_widths.push_back(width);
+    symbol_colors.push_back(SeriesColor(color));
+    symbol_scales.push_back(1.0);
+    symbol_numbers.push_back(1);
+    symbols.push_back("");
+  };
   for (const auto& s : p.series) {
     if (s.label.empty()) continue;
     PLINT o = 0;
@@ -155,18 +171,23 @@ void DrawLegend(const Panel& p) {
     symbol_numbers.push_back(s.line_style > 0 ? 1 : 3);
     symbols.push_back(s.marker.c_str());
   }
+  for (const auto& v : p.vertical_lines) {
+    if (!v.label.empty()) add_line(v.label, v.color, v.line_style, v.line_width);
+  }
   if (opt.empty()) return;
   text_colors.assign(opt.size(), kBlack);
-  PLINT position = PL_POSITION_INSIDE | PL_POSITION_VIEWPORT;
+  const bool outside = p.legend == LegendPosition::kOutsideRight;
+  PLINT position = (outside ? PL_POSITION_OUTSIDE : PL_POSITION_INSIDE) | PL_POSITION_VIEWPORT;
   switch (p.legend) {
     case LegendPosition::kTopRight: position |= PL_POSITION_TOP | PL_POSITION_RIGHT; break;
     case LegendPosition::kTopLeft: position |= PL_POSITION_TOP | PL_POSITION_LEFT; break;
     case LegendPosition::kBottomRight: position |= PL_POSITION_BOTTOM | PL_POSITION_RIGHT; break;
     case LegendPosition::kBottomLeft: position |= PL_POSITION_BOTTOM | PL_POSITION_LEFT; break;
+    case LegendPosition::kOutsideRight: position |= PL_POSITION_RIGHT; break;  // centred
     case LegendPosition::kNone: break;
   }
   const PLINT n = static_cast<PLINT>(opt.size());
-  const PLINT ncol = n > 6 ? 2 : 1;
+  const PLINT ncol = n > 6 && !outside ? 2 : 1;
   const PLINT nrow = (n + ncol - 1) / ncol;
   PLFLT width = 0, height = 0;
   pllegend(&width, &height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, position, 0.01, 0.01,
@@ -200,6 +221,17 @@ void DrawPanel(const Panel& p, double vx0, double vx1, double vy0, double vy1) {
   plbox(gx.c_str(), 0.0, 0, gy.c_str(), 0.0, 0);
   pllsty(1);
   plwidth(1.0);
+  for (const auto& v : p.vertical_lines) {
+    if (!Valid(v.x, p.log_x)) continue;
+    const double tx = T(v.x, p.log_x);
+    if (tx < std::min(w.x0, w.x1) || tx > std::max(w.x0, w.x1)) continue;
+    plcol0(SeriesColor(v.color));
+    pllsty(std::max(1, v.line_style));
+    plwidth(v.line_width);
+    pljoin(tx, w.y0, tx, w.y1);
+    pllsty(1);
+    plwidth(1.0);
+  }
   for (const auto& s : p.series) DrawSeries(p, s, w);
   plcol0(kBlack);
   plwidth(1.0);
@@ -224,7 +256,8 @@ void Render(const Figure& f, const char* device, const std::string& file) {
   plinit();
   plfont(1);
   pladv(0);
-  const double title_h = f.title.empty() ? 0.02 : 0.07;
+  const double title_h = (f.title.empty() ? 0.02 : 0.07) +
+                         (f.subtitle.empty() ? 0.0 : kSubtitleHeight / f.height);
   const int rows = std::max(1, f.rows), cols = std::max(1, f.cols);
   const double cw = 1.0 / cols, ch = (1.0 - title_h) / rows;
   for (std::size_t i = 0; i < f.panels.size(); ++i) {
@@ -232,8 +265,14 @@ void Render(const Figure& f, const char* device, const std::string& file) {
     if (r >= rows) break;
     const double x0 = c * cw, y1 = 1.0 - title_h - r * ch;
     // Margins in page fractions, in characters' worth at the default size.
-    const double left = 110.0 / f.width, right = 25.0 / f.width, bottom = 75.0 / f.height,
-                 top = 40.0 / f.height;
+    bool outside_legend = false;
+    for (std::size_t j = static_cast<std::size_t>(c); j < f.panels.size();
+         j += static_cast<std::size_t>(cols)) {
+      outside_legend = outside_legend || f.panels[j].legend == LegendPosition::kOutsideRight;
+    }
+    const double left = 110.0 / f.width,
+                 right = (25.0 + (outside_legend ? f.outside_legend_width : 0)) / f.width,
+                 bottom = 75.0 / f.height, top = 40.0 / f.height;
     DrawPanel(f.panels[i], x0 + left, x0 + cw - right, y1 - ch + bottom, y1 - top);
   }
   if (!f.title.empty()) {
@@ -242,6 +281,14 @@ void Render(const Figure& f, const char* device, const std::string& file) {
     plcol0(kBlack);
     plschr(0.0, 1.25);
     plmtex("t", -1.6, 0.5, 0.5, f.title.c_str());
+    plschr(0.0, 1.0);
+  }
+  if (!f.subtitle.empty()) {
+    plvpor(0.0, 1.0, 0.0, 1.0);
+    plwind(0.0, 1.0, 0.0, 1.0);
+    plcol0(kBlack);
+    plschr(0.0, 0.95);
+    plmtex("t", f.title.empty() ? -1.6 : -3.7, 0.5, 0.5, f.subtitle.c_str());
     plschr(0.0, 1.0);
   }
   plend();
@@ -289,13 +336,13 @@ void PrepareOutputFolder(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
-    throw io::InputError(dir, 0, "", "", "cannot create the report folder" +
+    throw io::InputError(dir, 0, "", "", "cannot create the output folder" +
                                               (ec ? ": " + ec.message() : std::string()));
   }
   const fs::path probe = fs::path(dir) / ".ftcsynth_probe.tmp";
   std::FILE* f = std::fopen(probe.c_str(), "wb");
   if (f == nullptr) {
-    throw io::InputError(dir, 0, "", "", std::string("cannot write in the report folder: ") +
+    throw io::InputError(dir, 0, "", "", std::string("cannot write in the output folder: ") +
                                               std::strerror(errno));
   }
   std::fclose(f);

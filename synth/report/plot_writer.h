@@ -1,7 +1,8 @@
 #pragma once
 // A small figure description (panels of line/marker plots with legends, linear or log axes,
-// filled regions) and its rendering with PLplot to PNG (pngcairo) and SVG (svg). The only
-// place in ftcsynth that calls PLplot (synth/report/plots.h builds the figures).
+// filled regions, vertical marker lines) and its rendering with PLplot to PNG (pngcairo) and
+// SVG (svg). The only place in ftcsynth that calls PLplot (synth/report/plots.h builds the
+// design figures, sim/run_plots.h those of a simulation run). Library ftc::plot_writer.
 //
 // Output files: DIR/STEM.png and DIR/STEM.svg. Each is rendered to a temporary name in DIR
 // (".STEM.png.tmp"), then renamed over the final name, so a failed or interrupted run leaves
@@ -37,7 +38,19 @@ struct Region {
   int color = 0;                 // index into the light palette (cycled over 4)
 };
 
-enum class LegendPosition { kTopRight, kTopLeft, kBottomRight, kBottomLeft, kNone };
+// A vertical line across the whole panel at x (e.g. a fault onset), drawn over the grid and
+// under the series.
+struct VerticalLine {
+  std::string label;             // empty: not in the legend
+  double x = 0.0;
+  int color = -1;                // as Series::color
+  int line_style = 2;            // dashed
+  double line_width = 1.2;
+};
+
+// kOutsideRight: right of the panel's frame, centred vertically; the figure then reserves
+// Figure::outside_legend_width pixels right of every panel of that column.
+enum class LegendPosition { kTopRight, kTopLeft, kBottomRight, kBottomLeft, kOutsideRight, kNone };
 
 struct Panel {
   std::string title, xlabel, ylabel;
@@ -45,14 +58,17 @@ struct Panel {
   std::optional<std::pair<double, double>> x_range, y_range;  // default: from the data
   std::vector<Region> regions;
   std::vector<Series> series;
+  std::vector<VerticalLine> vertical_lines;  // do not widen the x range
   LegendPosition legend = LegendPosition::kTopRight;
 };
 
 struct Figure {
   std::string title;             // above all panels
+  std::string subtitle;          // a smaller second line under the title (adds 30 pixels)
   int rows = 1, cols = 1;        // panels fill the grid row by row
   std::vector<Panel> panels;
   int width = 1000, height = 750;  // pixels (PNG) / points (SVG)
+  int outside_legend_width = 150;  // pixels, for panels with LegendPosition::kOutsideRight
 };
 
 // The axis range a panel gets for its data (or its explicit range): linear axes padded by 5%
@@ -63,7 +79,7 @@ std::pair<double, double> AutoRange(const std::vector<double>& values, bool log_
 std::string EscapeText(const std::string& s);
 
 // Creates DIR when missing and checks that a file can be created in it (a probe file, then
-// removed), so a command can reject a bad --report folder before doing any work. Throws
+// removed), so a command can reject a bad --report or --out folder before doing any work. Throws
 // io::InputError (file DIR) otherwise.
 void PrepareOutputFolder(const std::string& dir);
 

@@ -5,3 +5,6 @@ ftc_add_test(sim_test SOURCES plant_test.cc scenario_test.cc verification_test.c
              LIBS ftc::sim)
 target_compile_definitions(sim_test PRIVATE FTCSIM_EXE="$<TARGET_FILE:ftcsim>")
 add_dependencies(sim_test ftcsim)
+
+# The figures of a run (sim/run_plots.h): content against the log, and the PNG/SVG files.
+ftc_add_test(sim_plots_test SOURCES run_plots_test.cc LIBS ftc::sim)
