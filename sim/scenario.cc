@@ -107,6 +107,18 @@ double ReadUnit(const io::Node& n) {
   return v;
 }
 
+// The name becomes part of output file names (--out DIR/NAME_CONTROLLER.csv): letters,
+// digits, '_', '-', '.', not starting with '.', so that it can name no other folder.
+void CheckName(const io::Node& n, const std::string& name) {
+  if (name.empty() || name.size() > 100) n.Fail("expected a name of 1 to 100 characters");
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-' || c == '.';
+    if (!ok) n.Fail("a scenario name may hold only letters, digits, '_', '-' and '.' (it names output files)");
+  }
+  if (name.front() == '.') n.Fail("a scenario name must not start with '.' (it names output files)");
+}
+
 void ParseReference(const io::Node& n, ReferenceSpec& r) {
   n.ExpectOnlyKeys({"type", "position", "center", "radius", "omega", "phase", "yaw"});
   const io::Node type = n["type"];
@@ -115,11 +127,17 @@ void ParseReference(const io::Node& n, ReferenceSpec& r) {
     r.type = ReferenceSpec::Type::kHover;
     for (const char* k : {"center", "radius", "omega", "phase"})
       if (n.Has(k)) n[k].Fail("not a key of a hover reference");
-    if (auto p = n.Optional("position")) ReadVec3(*p, r.point);
+    if (auto p = n.Optional("position")) {
+      ReadVec3(*p, r.point);
+      if (!(r.point[2] > 0.0)) p->Fail("the hover altitude (z) must be above the ground (> 0 m)");
+    }
   } else if (t == "circle") {
     r.type = ReferenceSpec::Type::kCircle;
     if (n.Has("position")) n["position"].Fail("not a key of a circle reference (use center)");
-    if (auto p = n.Optional("center")) ReadVec3(*p, r.center);
+    if (auto p = n.Optional("center")) {
+      ReadVec3(*p, r.center);
+      if (!(r.center[2] > 0.0)) p->Fail("the circle's altitude (z) must be above the ground (> 0 m)");
+    }
     if (auto p = n.Optional("radius")) r.radius = p->AsPositiveDouble();
     if (auto p = n.Optional("omega")) r.omega = p->AsDouble();
     if (auto p = n.Optional("phase")) r.phase = p->AsDouble();
@@ -145,10 +163,12 @@ void ParseNoise(const io::Node& n, NoiseSpec& s) {
   if (auto p = n.Optional("rotor_speed_radps")) s.rotor_speed_radps = p->AsNonNegativeDouble();
 }
 
-void ParseWind(const io::Node& n, WindSpec& w) {
+void ParseWind(const io::Node& n, WindSpec& w, double run_duration_s) {
   n.ExpectOnlyKeys({"onset_s", "duration_s", "force_n"});
   w.enabled = true;
-  w.onset_s = n["onset_s"].AsNonNegativeDouble();
+  const io::Node onset = n["onset_s"];
+  w.onset_s = onset.AsNonNegativeDouble();
+  if (!(w.onset_s < run_duration_s)) onset.Fail("the gust starts at or after the end of the run (duration_s)");
   w.duration_s = n["duration_s"].AsPositiveDouble();
   ReadVec3(n["force_n"], w.force_n);
 }
@@ -164,6 +184,7 @@ Scenario ParseScenario(const io::Node& root) {
   Scenario s;
   s.file = root.file();
   s.name = root["name"].AsString();
+  CheckName(root["name"], s.name);
   const io::Node af = root["airframe"];
   s.airframe = af.AsString();
   const AirframeEntry* entry = FindAirframe(s.airframe);
@@ -248,18 +269,26 @@ Scenario ParseScenario(const io::Node& root) {
           if (!f["total"].AsBool()) f["total"].Fail("total: false means no fault; use lae");
           ft.lae = 1.0;
         }
-        ft.onset_s = f["onset_s"].AsNonNegativeDouble();
+        const io::Node onset = f["onset_s"];
+        ft.onset_s = onset.AsNonNegativeDouble();
+        if (!(ft.onset_s < s.duration_s)) {
+          onset.Fail("the fault starts at or after the end of the run (duration_s " +
+                     dur.ValueText() + " s)");
+        }
         if (auto p = f.Optional("ramp_s")) ft.ramp_s = p->AsNonNegativeDouble();
         s.faults.push_back(ft);
       }
     }
   }
   if (auto p = root.Optional("noise")) ParseNoise(*p, s.noise);
-  if (auto p = root.Optional("wind")) ParseWind(*p, s.wind);
+  if (auto p = root.Optional("wind")) ParseWind(*p, s.wind, s.duration_s);
   if (auto p = root.Optional("recovery")) {
     p->ExpectOnlyKeys({"tolerance_m", "hold_s"});
     if (auto q = p->Optional("tolerance_m")) s.recovery_tolerance_m = q->AsPositiveDouble();
-    if (auto q = p->Optional("hold_s")) s.recovery_hold_s = q->AsNonNegativeDouble();
+    if (auto q = p->Optional("hold_s")) {
+      s.recovery_hold_s = q->AsNonNegativeDouble();
+      if (!(s.recovery_hold_s < s.duration_s)) q->Fail("must be shorter than the run (duration_s)");
+    }
   }
   return s;
 }

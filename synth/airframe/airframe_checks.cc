@@ -35,7 +35,61 @@ void CheckInertia(const Eigen::Matrix3d& inertia, std::vector<AirframeProblem>& 
     out.push_back({AirframeField::kInertia, -1,
                    "inertia must be positive definite (smallest eigenvalue " + Num(min_eig) +
                        " kg m^2)"});
+    return;
   }
+  // Triangle inequalities of the principal moments (airframe_checks.h).
+  const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(sym).eigenvalues();
+  const bool diagonal = sym.isDiagonal(0.0);
+  static const char* const kAxis[3] = {"Ixx", "Iyy", "Izz"};
+  for (int k = 0; k < 3; ++k) {
+    // For a diagonal inertia, name the entries as written (the eigenvalues are sorted).
+    const double ik = diagonal ? sym(k, k) : moments(k);
+    const double others = diagonal ? sym.trace() - sym(k, k) : moments.sum() - moments(k);
+    if (ik > (1.0 + kInertiaTriangleSlack) * others) {
+      const std::string name = diagonal ? kAxis[k] : "principal moment " + Num(ik);
+      out.push_back({AirframeField::kInertia, -1,
+                     "not a rigid body: " + name + (diagonal ? " = " + Num(ik) : "") +
+                         " kg m^2 exceeds the sum of the other two principal moments (" +
+                         Num(others) + " kg m^2) by more than " +
+                         Num(100.0 * kInertiaTriangleSlack) + " %"});
+      return;
+    }
+  }
+}
+
+// The virtual inputs B_CA cannot produce independently, and the constraint on v, for a
+// rank-deficient B_CA (airframe_checks.h).
+std::string RankDeficiency(const Eigen::MatrixXd& bca, int rank) {
+  static const char* const kInput[4] = {"thrust T", "roll moment L", "pitch moment M",
+                                        "yaw moment N"};
+  static const char* const kSymbol[4] = {"T", "L", "M", "N"};
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(bca, Eigen::ComputeFullU);
+  const Eigen::MatrixXd null = svd.matrixU().rightCols(4 - rank);  // left null space of B_CA
+  std::vector<std::string> missing;
+  for (int k = 0; k < 4; ++k) {
+    if (null.row(k).norm() > kAxisNullTol) missing.push_back(kInput[k]);
+  }
+  std::string names;
+  for (std::size_t i = 0; i < missing.size(); ++i) {
+    names += (i == 0 ? "" : i + 1 == missing.size() ? " and " : ", ") + missing[i];
+  }
+  std::string constraints;
+  for (Eigen::Index j = 0; j < null.cols(); ++j) {
+    Eigen::Vector4d w = null.col(j);
+    Eigen::Index big = 0;
+    w.cwiseAbs().maxCoeff(&big);
+    if (w(big) < 0.0) w = -w;
+    std::string terms;
+    for (int k = 0; k < 4; ++k) {
+      if (std::fabs(w(k)) <= kAxisNullTol) continue;
+      const double c = w(k);
+      terms += terms.empty() ? (c < 0.0 ? "-" : "") : (c < 0.0 ? " - " : " + ");
+      terms += Num(std::fabs(c)) + " " + kSymbol[k];
+    }
+    constraints += (j == 0 ? "" : ", ") + terms + " = 0";
+  }
+  return "the layout cannot produce " + names + " independently: B_CA (eq. 4) has rank " +
+         std::to_string(rank) + " < 4, every v = B_CA u satisfies " + constraints;
 }
 
 void CheckRotors(const Airframe& a, std::vector<AirframeProblem>& out) {
@@ -58,7 +112,8 @@ void CheckRotors(const Airframe& a, std::vector<AirframeProblem>& out) {
       if (d < kMinRotorSeparation) {
         out.push_back({AirframeField::kRotor, i,
                        "rotor " + std::to_string(i + 1) + " is at the place of rotor " +
-                           std::to_string(k + 1) + " (" + Num(d) + " m apart)"});
+                           std::to_string(k + 1) + " (" + Num(d) + " m apart, closer than " +
+                           Num(kMinRotorSeparation) + " m)"});
       }
     }
   }
@@ -88,12 +143,11 @@ void CheckLayout(const Airframe& a, std::vector<AirframeProblem>& out) {
                    "all rotors lie on the body y axis (x = 0): no pitch moment"});
     return;
   }
-  const int rank = NumericalRank(ControlAllocationMatrix(a));
+  const Eigen::MatrixXd bca = ControlAllocationMatrix(a);
+  const int rank = NumericalRank(bca);
   if (rank < 4) {
     out.push_back({AirframeField::kRotors, -1,
-                   "B_CA (eq. 4) has rank " + std::to_string(rank) + " < 4 for " +
-                       std::to_string(n) +
-                       " rotors: the layout cannot produce T, L, M and N independently"});
+                   RankDeficiency(bca, rank) + " (" + std::to_string(n) + " rotors)"});
   }
 }
 
@@ -181,7 +235,22 @@ std::vector<AirframeProblem> FindHoverProblems(const Airframe& a, double gravity
   const double weight = a.mass * gravity;
   Eigen::Vector4d v(weight, 0.0, 0.0, 0.0);
   const Eigen::VectorXd u = PseudoInverse(ControlAllocationMatrix(a)) * v;
-  for (int i = 0; i < a.num_rotors(); ++i) {
+  const int n = a.num_rotors();
+  if (n > 0 && (u.array() >= a.rotor_thrust_max).all()) {
+    out.push_back({AirframeField::kMass, -1,
+                   "too heavy for the rotors: hovering (m g = " + Num(weight) +
+                       " N) asks every rotor for at least " + Num(u.minCoeff()) +
+                       " N (u = B_CA^+ v, eq. 5), thrust_max is " + Num(a.rotor_thrust_max) +
+                       " N"});
+    return out;
+  }
+  if (n > 0 && (u.array() <= a.rotor_thrust_min).all()) {
+    out.push_back({AirframeField::kThrustMin, -1,
+                   "thrust_min " + Num(a.rotor_thrust_min) + " N is not below the hover thrust " +
+                       Num(u.maxCoeff()) + " N of any rotor (m g = " + Num(weight) + " N)"});
+    return out;
+  }
+  for (int i = 0; i < n; ++i) {
     const double ui = u(i);
     if (!(ui > a.rotor_thrust_min && ui < a.rotor_thrust_max)) {
       out.push_back({AirframeField::kRotor, i,

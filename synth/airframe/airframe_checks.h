@@ -6,10 +6,15 @@
 // FindAirframeProblems (data only, no gravity):
 //   * mass finite and > 0;
 //   * inertia finite, symmetric (||I - I^T||_F <= kInertiaSymmetryTol ||I||_F) and positive
-//     definite (Cholesky). The triangle inequalities of the principal moments are NOT
-//     required: the public RotorS Firefly values (Ixx + Iyy < Izz) violate them;
+//     definite (Cholesky), and physically realisable: the principal moments (eigenvalues)
+//     of a rigid body satisfy the triangle inequalities I_1 <= I_2 + I_3 (I_1 = int (y^2 +
+//     z^2) dm <= int (x^2 + z^2) dm + int (x^2 + y^2) dm). Checked with a relative slack,
+//     I_k <= (1 + kInertiaTriangleSlack) (sum of the other two): the public RotorS Firefly
+//     values the paper's case 1 uses (Ixx + Iyy = 0.0807 < Izz = 0.0977, 21 % over) break the
+//     strict inequality (the simulator lumps the rotors' inertia differently); a larger
+//     excess is a wrong entry (a unit or an axis mixed up), not a modelling choice;
 //   * at least 4 rotors, finite positions, no two rotors closer than kMinRotorSeparation
-//     (coaxial rotors, same x and y at different z, are allowed);
+//     (coaxial rotors, same x and y at different z, are allowed); the message names both;
 //   * k_T > 0; c = k_D / k_T > 0 (c = 0: no reaction torque, no yaw moment);
 //   * 0 <= thrust_min < thrust_max <= k_T speed_max^2 (1 + kThrustSpeedTol); speed_max > 0;
 //     motor time constant >= 0; command filter tau >= 0; moment limits > 0;
@@ -17,11 +22,17 @@
 //     vanish), projection epsilon > 0;
 //   * layout: not all rotors with one spin (no yaw moment independent of thrust), rotors not
 //     all on the x axis or all on the y axis (no roll / no pitch moment), and
-//     rank B_CA = 4 (eq. 4: T, L, M, N independently producible; pseudo_inverse.h threshold).
+//     rank B_CA = 4 (eq. 4: T, L, M, N independently producible; pseudo_inverse.h threshold),
+//     so that the allocation u = B_CA^+ v of eq. 5 reproduces every v. For a rank-deficient
+//     B_CA the message names the virtual inputs that cannot be produced independently (those
+//     e_k outside range(B_CA), i.e. with a component in the left null space, read off the
+//     SVD) and the constraint w^T v = 0 every producible v satisfies.
 // FindHoverProblems (needs gravity): the runtime allocates u = B_CA^+ v (eq. 5), so the hover
 //   allocation u_h = B_CA^+ [m g 0 0 0]^T must lie strictly inside (thrust_min, thrust_max) for
 //   every rotor: otherwise the vehicle cannot hover with this allocation, or has no thrust
-//   margin left at hover for roll, pitch and yaw.
+//   margin left at hover for roll, pitch and yaw. When every rotor is at or above thrust_max
+//   the problem is reported as the mass's (too heavy for the rotors), when every rotor is at
+//   or below thrust_min as thrust_min's; otherwise as the first offending rotor's.
 
 #include <string>
 #include <vector>
@@ -31,6 +42,8 @@
 namespace ftc::airframe {
 
 inline constexpr double kInertiaSymmetryTol = 1e-12;  // relative, Frobenius
+inline constexpr double kInertiaTriangleSlack = 0.25; // relative, see above
+inline constexpr double kAxisNullTol = 1e-9;          // |N^T e_k|, N orthonormal left null space
 inline constexpr double kMinRotorSeparation = 1e-3;   // m
 inline constexpr double kThrustSpeedTol = 1e-12;      // relative slack on k_T w_max^2
 

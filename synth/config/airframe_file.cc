@@ -123,7 +123,9 @@ io::Node NodeFor(const io::Node& a, const airframe::AirframeProblem& p) {
     case AirframeField::kThrustCoefficient: return rotor_key({"thrust_coefficient"});
     case AirframeField::kMomentConstant: return rotor_key({"moment_constant", "drag_coefficient"});
     case AirframeField::kThrustMin: return rotor_key({"thrust_min"});
-    case AirframeField::kThrustMax: return rotor_key({"thrust_max", "speed_max", "speed_max_rpm"});
+    // Without thrust_max (default k_T w_max^2), a conflict with thrust_min is thrust_min's.
+    case AirframeField::kThrustMax:
+      return rotor_key({"thrust_max", "thrust_min", "speed_max", "speed_max_rpm"});
     case AirframeField::kSpeedMax: return rotor_key({"speed_max", "speed_max_rpm"});
     case AirframeField::kMotorTimeConstant: return rotor_key({"time_constant"});
     case AirframeField::kMomentLimit: return a["moment_limits"];
@@ -160,19 +162,32 @@ Airframe ParseAirframeMapping(const io::Node& n) {
   return a;
 }
 
+// The file an `airframe: FILE` value names, resolved against the naming file's folder.
+std::string AirframePath(const io::Node& node) {
+  const std::string rel = node.AsString();
+  if (rel.empty()) node.Fail("empty airframe file name");
+  const std::filesystem::path base = std::filesystem::path(node.file()).parent_path();
+  const std::filesystem::path path =
+      std::filesystem::path(rel).is_absolute() ? std::filesystem::path(rel) : base / rel;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) node.Fail("airframe file not found: " + path.string());
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    node.Fail("airframe file is not a regular file: " + path.string());
+  }
+  return path.string();
+}
+
+// The airframe mapping an `airframe:` value stands for: itself, or the `airframe` mapping of
+// the file it names (read again: problems found after parsing are reported in that file).
+io::Node AirframeMapping(const io::Node& node) {
+  if (!node.IsScalar()) return node;
+  return io::Node::LoadFile(AirframePath(node))["airframe"];
+}
+
 }  // namespace
 
 airframe::Airframe ParseAirframe(const io::Node& node) {
-  if (node.IsScalar()) {
-    const std::string rel = node.AsString();
-    const std::filesystem::path base = std::filesystem::path(node.file()).parent_path();
-    const std::filesystem::path path =
-        std::filesystem::path(rel).is_absolute() ? std::filesystem::path(rel) : base / rel;
-    if (!std::filesystem::is_regular_file(path)) {
-      node.Fail("airframe file not found: " + path.string());
-    }
-    return LoadAirframeFile(path.string());
-  }
+  if (node.IsScalar()) return LoadAirframeFile(AirframePath(node));
   return ParseAirframeMapping(node);
 }
 
@@ -191,10 +206,15 @@ void CheckAirframeHover(const io::Node& node, const airframe::Airframe& airframe
                         double gravity) {
   const auto problems = airframe::FindHoverProblems(airframe, gravity);
   if (problems.empty()) return;
-  if (node.IsMap() && node.Has("rotors") && problems.front().rotor >= 0) {
-    node["rotors"].At(static_cast<std::size_t>(problems.front().rotor)).Fail(problems.front().reason);
+  NodeFor(AirframeMapping(node), problems.front()).Fail(problems.front().reason);
+}
+
+void CheckAirframeForHeader(const io::Node& node, const airframe::Airframe& airframe) {
+  if (!airframe.HasDiagonalInertia()) {
+    AirframeMapping(node)["inertia"].Fail(
+        "a generated header holds a diagonal inertia (kInertia[3], the paper's assumption 1): "
+        "products of inertia are not allowed with output.header");
   }
-  node.Fail(problems.front().reason);
 }
 
 }  // namespace ftc::config

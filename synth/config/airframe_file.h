@@ -52,6 +52,14 @@ airframe::Airframe LoadAirframeFile(const std::string& path);
 
 // The hover check of airframe_checks.h (FindHoverProblems), which needs gravity; reports the
 // first problem as an InputError at `node` (the `airframe:` value the airframe came from).
+// The problem is reported in the file the airframe came from (the standalone file when `node`
+// names one): at the mass when the vehicle is too heavy for every rotor, at thrust_min when it
+// is above every rotor's hover thrust, else at the first rotor whose hover thrust is outside
+// the limits.
 void CheckAirframeHover(const io::Node& node, const airframe::Airframe& airframe, double gravity);
+
+// What a generated header needs beyond FindAirframeProblems: a diagonal inertia (the runtime
+// contract's kInertia[3]). Reported at the inertia key of the file the airframe came from.
+void CheckAirframeForHeader(const io::Node& node, const airframe::Airframe& airframe);
 
 }  // namespace ftc::config

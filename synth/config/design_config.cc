@@ -15,12 +15,21 @@ std::vector<double> GammaList(const io::Node& n, bool allow_one) {
   std::vector<double> g;
   if (n.IsMap()) {
     n.ExpectOnlyKeys({"from", "to", "count"});
-    const double from = n["from"].AsDouble();
-    const double to = n["to"].AsDouble();
+    const io::Node from_node = n["from"], to_node = n["to"];
+    const double from = from_node.AsDouble();
+    const double to = to_node.AsDouble();
     const io::Node count_node = n["count"];
     const long count = count_node.AsInt();
     if (count < 1 || count > 10000) count_node.Fail("count must be between 1 and 10000");
-    if (count > 1 && !(to > from)) n["to"].Fail("'to' must be greater than 'from'");
+    const std::string range = std::string("gamma must be in [0, ") + (allow_one ? "1]" : "1)");
+    if (!(from >= 0.0) || !(allow_one ? from <= 1.0 : from < 1.0)) from_node.Fail(range);
+    if (count > 1 && !(to >= 0.0 && (allow_one ? to <= 1.0 : to < 1.0))) {
+      to_node.Fail(range + (!allow_one && to >= 1.0 ? ": gamma = 1 is a total loss of the "
+                                                      "loop's control effectiveness, no gain "
+                                                      "can act on it"
+                                                    : ""));
+    }
+    if (count > 1 && !(to > from)) to_node.Fail("'to' must be greater than 'from'");
     for (long k = 0; k < count; ++k) {
       g.push_back(count == 1 ? from : from + (to - from) * static_cast<double>(k) /
                                                  static_cast<double>(count - 1));
@@ -37,12 +46,26 @@ std::vector<double> GammaList(const io::Node& n, bool allow_one) {
     const io::Node e = n.At(i);
     const double v = e.AsDouble();
     if (!(v >= 0.0) || !(allow_one ? v <= 1.0 : v < 1.0)) {
-      e.Fail(std::string("gamma must be in [0, ") + (allow_one ? "1]" : "1)"));
+      e.Fail(std::string("gamma must be in [0, ") + (allow_one ? "1]" : "1)") +
+             (!allow_one && v >= 1.0 ? ": gamma = 1 is a total loss of the loop's control "
+                                       "effectiveness, no gain can act on it"
+                                     : ""));
     }
     if (!g.empty() && !(v > g.back())) e.Fail("gammas must be strictly increasing");
     g.push_back(v);
   }
   return g;
+}
+
+// [A-Za-z_][A-Za-z0-9_]* (codegen::IsIdentifier's rule; config does not link codegen).
+bool IsCppIdentifier(const std::string& s) {
+  if (s.empty() || (s[0] >= '0' && s[0] <= '9')) return false;
+  for (char ch : s) {
+    const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
+                    (ch >= '0' && ch <= '9') || ch == '_';
+    if (!ok) return false;
+  }
+  return true;
 }
 
 std::complex<double> Pole(const io::Node& n) {
@@ -127,8 +150,13 @@ DesignConfig LoadDesignConfig(const std::string& path) {
   c.name = root["name"].AsString();
   const io::Node req = root["requirements"];
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  if (req.AsString().empty()) req.Fail("empty requirements file name");
   c.requirements_path = (base / req.AsString()).lexically_normal().string();
-  if (!std::filesystem::exists(c.requirements_path)) req.Fail("requirements file not found");
+  std::error_code ec;
+  if (!std::filesystem::exists(c.requirements_path, ec)) req.Fail("requirements file not found");
+  if (!std::filesystem::is_regular_file(c.requirements_path, ec)) {
+    req.Fail("requirements file is not a regular file");
+  }
   c.requirements = LoadRequirements(c.requirements_path);
   if (const auto g = root.Optional("gravity")) c.gravity = g->AsPositiveDouble();
   if (const auto t = root.Optional("command_filter_tau")) c.command_filter_tau = t->AsNonNegativeDouble();
@@ -164,6 +192,18 @@ DesignConfig LoadDesignConfig(const std::string& path) {
     };
     if (o->Has("header")) c.header_path = resolve("header");
     if (o->Has("report")) c.report_path = resolve("report");
+    if (o->Has("header")) {
+      // What the header generator needs, checked here so that the error names the key.
+      if (!IsCppIdentifier(c.name)) {
+        root["name"].Fail("expected a C++ identifier (with output.header it names the "
+                          "header's namespace ftc_generated::NAME)");
+      }
+      if (!c.has_airframe) (*o)["header"].Fail("a header needs an airframe: add the key 'airframe'");
+      CheckAirframeForHeader(root["airframe"], c.airframe);
+    }
+    if (o->Has("header") && o->Has("report") && c.header_path == c.report_path) {
+      (*o)["report"].Fail("the report would overwrite the header (same path)");
+    }
   }
   const io::Node loops = root["loops"];
   if (!loops.IsSequence() || loops.size() == 0) loops.Fail("expected a non-empty list of loops");

@@ -1,11 +1,14 @@
 #include "synth/config/requirements_file.h"
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <stdexcept>
 
 #include "synth/io/input_error.h"
 #include "synth/lti/margins.h"
+#include "synth/multicopter/loop_model.h"
 
 namespace ftc::config {
 namespace {
@@ -25,6 +28,69 @@ std::vector<std::string> SignalList(const io::Node& n) {
     if (s.empty()) n.Fail("empty signal name");
   }
   return out;
+}
+
+// The signal names of the loop models (synth/multicopter/loop_model.h) a requirement may
+// name: `from` an external input or an analysis point, `to` an external output or an
+// analysis point, `at` an analysis point (lti::Interconnection::IoTransfer, LoopTransfer). A
+// name "x" also stands for "x(1)", "x(2)", ... (lti/interconnect.h). Read from the models
+// themselves, once.
+struct LoopSignals {
+  std::set<std::string> from, to, at;
+};
+
+const LoopSignals& SignalsOf(multicopter::LoopKind kind) {
+  static const std::array<LoopSignals, 4> signals = [] {
+    std::array<LoopSignals, 4> out;
+    for (int k = 0; k < 4; ++k) {
+      const lti::Interconnection m =
+          multicopter::BuildLoopModel(static_cast<multicopter::LoopKind>(k), 0.0, {});
+      LoopSignals& s = out[static_cast<std::size_t>(k)];
+      s.from.insert(m.Inputs().begin(), m.Inputs().end());
+      s.to.insert(m.Outputs().begin(), m.Outputs().end());
+      for (const std::string& p : m.AnalysisPoints()) {
+        s.from.insert(p);
+        s.to.insert(p);
+        s.at.insert(p);
+      }
+    }
+    return out;
+  }();
+  return signals[static_cast<std::size_t>(kind)];
+}
+
+bool Resolves(const std::string& name, const std::set<std::string>& names) {
+  return names.count(name) > 0 || names.count(name + "(1)") > 0;
+}
+
+std::string Listing(const std::set<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) {
+    if (n.size() > 3 && n.compare(n.size() - 3, 3, "(1)") == 0) {
+      out += (out.empty() ? "" : ", ") + n.substr(0, n.size() - 3);
+    } else if (n.find('(') == std::string::npos) {
+      out += (out.empty() ? "" : ", ") + n;
+    }
+  }
+  return out;
+}
+
+// Every name of `key` must be a signal of every loop the requirement applies to.
+void CheckSignals(const io::Node& item, const char* key, const std::vector<std::string>& names,
+                  const std::vector<multicopter::LoopKind>& loops) {
+  const io::Node n = item[key];
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    for (multicopter::LoopKind kind : loops) {
+      const LoopSignals& s = SignalsOf(kind);
+      const std::set<std::string>& allowed =
+          std::string(key) == "from" ? s.from : std::string(key) == "to" ? s.to : s.at;
+      if (!Resolves(names[i], allowed)) {
+        const io::Node at = n.IsSequence() ? n.At(i) : n;
+        at.Fail("unknown signal '" + names[i] + "' for '" + key + "' of loop " +
+                multicopter::LoopKindName(kind) + " (expected one of: " + Listing(allowed) + ")");
+      }
+    }
+  }
 }
 
 std::complex<double> Root(const io::Node& n) {
@@ -137,7 +203,23 @@ Requirement ParseOne(const io::Node& item) {
   }
   r.id = item["id"].AsString();
   if (const auto d = item.Optional("description")) r.description = d->AsString();
-  if (const auto l = item.Optional("loops")) r.loops = SignalList(*l);
+  std::vector<multicopter::LoopKind> kinds = {multicopter::LoopKind::kXPitch,
+                                              multicopter::LoopKind::kYRoll,
+                                              multicopter::LoopKind::kZ, multicopter::LoopKind::kPsi};
+  if (const auto l = item.Optional("loops")) {
+    r.loops = SignalList(*l);
+    kinds.clear();
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < r.loops.size(); ++i) {
+      const io::Node at = l->IsSequence() ? l->At(i) : *l;
+      multicopter::LoopKind kind;
+      if (!multicopter::ParseLoopKind(r.loops[i], &kind)) {
+        at.Fail("unknown loop '" + r.loops[i] + "' (expected x_pitch, y_roll, z or psi)");
+      }
+      if (!seen.insert(r.loops[i]).second) at.Fail("loop '" + r.loops[i] + "' named twice");
+      kinds.push_back(kind);
+    }
+  }
   if (const auto h = item.Optional("hard")) r.hard = h->AsBool();
   if (const auto f = item.Optional("focus")) r.focus = Band(*f);
 
@@ -151,12 +233,16 @@ Requirement ParseOne(const io::Node& item) {
       if (!(r.dc_error < 1.0)) dc.Fail("dc_error is a ratio and must be below 1");
       r.peak_error = 1.0;
       if (const auto p = item.Optional("peak_error")) r.peak_error = p->AsPositiveDouble();
+      CheckSignals(item, "from", r.from, kinds);
+      CheckSignals(item, "to", r.to, kinds);
       if (r.from.size() != r.to.size()) item["to"].Fail("tracking needs as many outputs as references");
       break;
     }
     case GoalType::kOvershoot: {
       r.from = SignalList(item["from"]);
       r.to = SignalList(item["to"]);
+      CheckSignals(item, "from", r.from, kinds);
+      CheckSignals(item, "to", r.to, kinds);
       const io::Node m = item["max_percent"];
       r.max_overshoot_percent = m.AsPositiveDouble();
       if (!(r.max_overshoot_percent < 100.0)) m.Fail("max_percent must be below 100");
@@ -168,11 +254,21 @@ Requirement ParseOne(const io::Node& item) {
         if (!(r.poles.min_damping < 1.0)) z->Fail("min_damping must be below 1");
       }
       if (const auto d = item.Optional("min_decay")) r.poles.min_decay = d->AsNonNegativeDouble();
-      if (const auto w = item.Optional("max_frequency")) r.poles.max_frequency = w->AsPositiveDouble();
+      if (const auto w = item.Optional("max_frequency")) {
+        r.poles.max_frequency = w->AsPositiveDouble();
+        // |p| >= -Re p >= min_decay for every admissible pole: the region would be empty.
+        if (!(r.poles.max_frequency > r.poles.min_decay)) {
+          char decay[32];
+          std::snprintf(decay, sizeof decay, "%g", r.poles.min_decay);
+          w->Fail(std::string("max_frequency must be greater than min_decay (") + decay +
+                  " 1/s): no pole can meet both");
+        }
+      }
       break;
     }
     case GoalType::kMargins: {
       r.at = SignalList(item["at"]);
+      CheckSignals(item, "at", r.at, kinds);
       r.gain_margin_db = item["gain_margin_db"].AsPositiveDouble();
       const io::Node pm = item["phase_margin_deg"];
       r.phase_margin_deg = pm.AsPositiveDouble();
@@ -184,6 +280,8 @@ Requirement ParseOne(const io::Node& item) {
     case GoalType::kGain:
       r.from = SignalList(item["from"]);
       r.to = SignalList(item["to"]);
+      CheckSignals(item, "from", r.from, kinds);
+      CheckSignals(item, "to", r.to, kinds);
       ReadGainWeight(item, r);
       break;
   }

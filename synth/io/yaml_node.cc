@@ -1,8 +1,10 @@
 #include "synth/io/yaml_node.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -34,6 +36,55 @@ void CheckDuplicateKeys(const YAML::Node& n, const std::string& file) {
   }
 }
 
+// Levenshtein distance (insertions, deletions, substitutions), for "did you mean".
+std::size_t EditDistance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The allowed key closest to `key`, if it is close enough to be a likely typo: at most a
+// third of the key's length in edits (so none for keys of one or two letters), or a
+// case-insensitive match.
+std::string Suggestion(const std::string& key, std::initializer_list<std::string_view> allowed) {
+  std::string best;
+  std::size_t best_distance = key.size() / 3 + 1;
+  for (std::string_view candidate : allowed) {
+    std::string lower_key = key, lower_candidate(candidate);
+    for (char& c : lower_key) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (char& c : lower_candidate) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const std::size_t d = lower_key == lower_candidate ? 0 : EditDistance(key, candidate);
+    if (d < best_distance) {
+      best_distance = d;
+      best = std::string(candidate);
+    }
+  }
+  return best;
+}
+
+// Line `line` (1-based) of `text`, without its end of line; empty when out of range.
+std::string LineText(const std::string& text, int line) {
+  std::size_t begin = 0;
+  for (int k = 1; k < line; ++k) {
+    begin = text.find('\n', begin);
+    if (begin == std::string::npos) return "";
+    ++begin;
+  }
+  const std::size_t end = text.find('\n', begin);
+  std::string out = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+  if (!out.empty() && out.back() == '\r') out.pop_back();
+  return out;
+}
+
 std::string Join(std::initializer_list<std::string_view> items) {
   std::string out;
   for (auto it = items.begin(); it != items.end(); ++it) {
@@ -53,14 +104,23 @@ Node Node::LoadString(const std::string& text, const std::string& name) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "",
-                     "syntax error: " + e.msg);
+    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
+    throw InputError(name, line, "", LineText(text, line), "syntax error: " + e.msg);
+  }
+  // A document without content (an empty file, or only comments) is no configuration: say
+  // so, rather than "expected a mapping (value: 'null')" from the first reader.
+  if (!root.IsDefined() || root.IsNull()) {
+    throw InputError(name, 1, "<document>", "", "empty document (expected a mapping of keys)");
   }
   CheckDuplicateKeys(root, name);
   return Node(root, std::make_shared<const std::string>(name), "", LineOf(root, 1));
 }
 
 Node Node::LoadFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError(path, 0, "", "", "is a directory, not a file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "", "", "cannot open file");
   std::ostringstream text;
@@ -105,8 +165,12 @@ void Node::ExpectOnlyKeys(std::initializer_list<std::string_view> allowed) const
   for (const auto& kv : node_) {
     const std::string key = kv.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      const std::string suggestion = Suggestion(key, allowed);
       throw InputError(file(), LineOf(kv.first, line_), path_.empty() ? key : path_ + "." + key,
-                       "", "unknown key (expected one of: " + Join(allowed) + ")");
+                       "",
+                       "unknown key" +
+                           (suggestion.empty() ? std::string() : " (did you mean '" + suggestion + "'?)") +
+                           " (expected one of: " + Join(allowed) + ")");
     }
   }
 }

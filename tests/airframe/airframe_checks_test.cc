@@ -101,14 +101,54 @@ TEST(AirframeChecks, ActuatorLimits) {
 
 TEST(AirframeChecks, HoverOutsideTheThrustLimits) {
   Airframe a = test::PaperHexa();
-  a.mass = 6.0;  // m g / 6 = 9.81 N > 9.37 N
-  const auto p = FindHoverProblems(a, 9.81);
-  ASSERT_EQ(p.size(), 6u);
-  EXPECT_EQ(p.front().field, AirframeField::kRotor);
+  a.mass = 6.0;  // m g / 6 = 9.81 N > 9.37 N on every rotor: the mass is the problem
+  auto p = FindHoverProblems(a, 9.81);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p.front().field, AirframeField::kMass);
+  a = test::PaperHexa();
+  a.rotor_thrust_min = 3.0;  // above the hover thrust m g / 6 = 2.56 N of every rotor
+  p = FindHoverProblems(a, 9.81);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p.front().field, AirframeField::kThrustMin);
   // Centre of mass far off: the hover allocation needs a negative thrust on one side.
   a = test::PaperHexa();
   for (auto& r : a.rotors) r.position[0] += 0.2;
-  EXPECT_FALSE(FindHoverProblems(a, 9.81).empty());
+  p = FindHoverProblems(a, 9.81);
+  ASSERT_FALSE(p.empty());
+  EXPECT_EQ(p.front().field, AirframeField::kRotor);
+}
+
+TEST(AirframeChecks, PrincipalMomentsMeetTheTriangleInequality) {
+  // Each principal moment at most the sum of the other two (with kInertiaTriangleSlack).
+  Airframe a = test::PaperHexa();
+  a.inertia = Eigen::Vector3d(0.007, 0.007, 0.03).asDiagonal();  // 0.03 > 1.25 * 0.014
+  auto p = FindAirframeProblems(a);
+  ASSERT_TRUE(Has(p, AirframeField::kInertia));
+  EXPECT_NE(p.front().reason.find("Izz = 0.03"), std::string::npos) << p.front().reason;
+  // A rotated body (products of inertia): checked on the eigenvalues.
+  a.inertia << 0.02, 0.0, 0.0, 0.0, 0.5, 0.4, 0.0, 0.4, 0.5;  // eigenvalues 0.02, 0.1, 0.9
+  p = FindAirframeProblems(a);
+  ASSERT_TRUE(Has(p, AirframeField::kInertia));
+  EXPECT_NE(p.front().reason.find("principal moment 0.9"), std::string::npos) << p.front().reason;
+  // The paper's Firefly (Izz 21 % above Ixx + Iyy) is within the slack.
+  a = test::PaperHexa();
+  EXPECT_FALSE(Has(FindAirframeProblems(a), AirframeField::kInertia));
+}
+
+TEST(AirframeChecks, RankDeficiencyNamesTheMissingInputs) {
+  // All four rotors on the 45 degree diagonal: L = y T_i and M = -x T_i with x = y, so every
+  // producible v has L + M = 0 (weights 1/sqrt 2 each, sign fixed by the larger entry).
+  Airframe a = test::FromArms({{45, Spin::kCcw}, {45, Spin::kCw}, {-135, Spin::kCcw}, {-135, Spin::kCw}});
+  a.rotors[1].position[0] *= 2;
+  a.rotors[1].position[1] *= 2;
+  a.rotors[3].position[0] *= 2;
+  a.rotors[3].position[1] *= 2;
+  const auto p = FindAirframeProblems(a);
+  ASSERT_TRUE(Has(p, AirframeField::kRotors));
+  const std::string& r = p.front().reason;
+  EXPECT_NE(r.find("roll moment L and pitch moment M"), std::string::npos) << r;
+  EXPECT_EQ(r.find("thrust T"), std::string::npos) << r;
+  EXPECT_NE(r.find("0.707107 L + 0.707107 M = 0"), std::string::npos) << r;
 }
 
 }  // namespace

@@ -178,15 +178,28 @@ TEST(AirframeFile, SectionMayNameAFileRelativeToItsConfig) {
   }
 }
 
-TEST(AirframeFile, HoverCheckReportsTheRotor) {
-  const std::string heavy = Replace(kQuad, "mass: 0.716", "mass: 3.0");  // m g / 4 = 7.4 N > 6.0 N
-  const io::Node n = io::Node::LoadString(heavy, "a.yaml")["airframe"];
+TEST(AirframeFile, HoverCheckReportsTheRotorOrTheMass) {
+  // Too heavy for every rotor (m g / 4 = 7.4 N > 6.0 N): reported at the mass.
+  const std::string heavy = Replace(kQuad, "mass: 0.716", "mass: 3.0");
+  io::Node n = io::Node::LoadString(heavy, "a.yaml")["airframe"];
   try {
     CheckAirframeHover(n, ParseAirframe(n), 9.81);
     ADD_FAILURE() << "no error";
   } catch (const io::InputError& e) {
-    EXPECT_EQ(e.key(), "airframe.rotors[0]");
-    EXPECT_EQ(e.line(), 10);
+    EXPECT_EQ(e.key(), "airframe.mass");
+    EXPECT_EQ(e.line(), 2);
+  }
+  // Rotor 1 behind the centre of mass, like rotor 3: the hover allocation (B_CA square) needs
+  // -x_1 u_1 - x_3 u_3 = 0.05 u_1 + 0.17 u_3 = 0, a negative thrust from rotor 3.
+  const std::string offset = Replace(kQuad, "{angle_deg: 0, arm_length: 0.17, spin: ccw}",
+                                     "{position: [-0.05, 0, 0], spin: ccw}");
+  n = io::Node::LoadString(offset, "a.yaml")["airframe"];
+  try {
+    CheckAirframeHover(n, ParseAirframe(n), 9.81);
+    ADD_FAILURE() << "no error";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(e.key(), "airframe.rotors[2]");
+    EXPECT_EQ(e.line(), 12);
   }
 }
 

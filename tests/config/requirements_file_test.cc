@@ -98,7 +98,26 @@ INSTANTIATE_TEST_SUITE_P(
             "profile) and 'weight' (zpk) (value: '{id: a, type: gain, from: d, to: y, weight: "
             "{gain: 1}, max_gain: {gains: [1],...')"},
         Bad{"damping_above_one", "requirements:\n  - id: a\n    type: poles\n    min_damping: 1.5\n",
-            "r.yaml:4: requirements[0].min_damping: min_damping must be below 1 (value: '1.5')"}),
+            "r.yaml:4: requirements[0].min_damping: min_damping must be below 1 (value: '1.5')"},
+        Bad{"unknown_loop",
+            "requirements:\n  - id: a\n    type: poles\n    loops: [z, yaw]\n",
+            "r.yaml:4: requirements[0].loops[1]: unknown loop 'yaw' (expected x_pitch, y_roll, z "
+            "or psi) (value: 'yaw')"},
+        // Signal names are those of the loop models (synth/multicopter/loop_model.h).
+        Bad{"unknown_signal",
+            "requirements:\n  - id: a\n    type: overshoot\n    from: r\n    to: [q]\n"
+            "    max_percent: 5\n",
+            "r.yaml:5: requirements[0].to[0]: unknown signal 'q' for 'to' of loop x_pitch "
+            "(expected one of: e, meas, u, y) (value: 'q')"},
+        Bad{"margins_not_at_a_point",
+            "requirements:\n  - id: a\n    type: margins\n    loops: psi\n    at: y\n"
+            "    gain_margin_db: 6\n    phase_margin_deg: 30\n",
+            "r.yaml:5: requirements[0].at: unknown signal 'y' for 'at' of loop psi (expected one "
+            "of: u) (value: 'y')"},
+        Bad{"empty_pole_region",
+            "requirements:\n  - id: a\n    type: poles\n    min_decay: 2\n    max_frequency: 1\n",
+            "r.yaml:5: requirements[0].max_frequency: max_frequency must be greater than "
+            "min_decay (2 1/s): no pole can meet both (value: '1')"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

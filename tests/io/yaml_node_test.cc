@@ -88,6 +88,40 @@ TEST(YamlNode, SyntaxErrorHasALine) {
   EXPECT_NE(std::string(e.what()).find("syntax error"), std::string::npos);
 }
 
+TEST(YamlNode, SyntaxErrorShowsTheLine) {
+  const InputError e = ErrorOf([] { Node::LoadString("a: 1\n\tb: 2\n", "s.yaml"); });
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.value(), "\tb: 2");
+}
+
+TEST(YamlNode, UnknownKeySuggestsTheClosestAllowedKey) {
+  const Node root = Node::LoadString("requirments: 1\n", "t.yaml");
+  const InputError e = ErrorOf([&] { root.ExpectOnlyKeys({"name", "requirements", "loops"}); });
+  EXPECT_EQ(e.key(), "requirments");
+  EXPECT_NE(e.reason().find("did you mean 'requirements'?"), std::string::npos) << e.reason();
+  // A case slip is a likely typo too; an unrelated key gets no suggestion, nor does a
+  // one-letter key (any other letter would be "one edit away").
+  const InputError c = ErrorOf([] { Node::LoadString("Loops: 1\n", "t.yaml").ExpectOnlyKeys({"loops"}); });
+  EXPECT_NE(c.reason().find("did you mean 'loops'?"), std::string::npos) << c.reason();
+  const InputError u = ErrorOf([] { Node::LoadString("colour: 1\n", "t.yaml").ExpectOnlyKeys({"loops"}); });
+  EXPECT_EQ(u.reason().find("did you mean"), std::string::npos) << u.reason();
+  const InputError one = ErrorOf([] { Node::LoadString("E: 1\n", "t.yaml").ExpectOnlyKeys({"A", "B"}); });
+  EXPECT_EQ(one.reason().find("did you mean"), std::string::npos) << one.reason();
+}
+
+TEST(YamlNode, EmptyDocumentIsAnError) {
+  for (const char* text : {"", "# only a comment\n", "---\n"}) {
+    const InputError e = ErrorOf([&] { Node::LoadString(text, "e.yaml"); });
+    EXPECT_EQ(e.line(), 1) << text;
+    EXPECT_NE(e.reason().find("empty document"), std::string::npos) << text;
+  }
+}
+
+TEST(YamlNode, DirectoryIsNotAFile) {
+  const InputError e = ErrorOf([] { Node::LoadFile(FTC_SOURCE_DIR); });
+  EXPECT_EQ(e.reason(), "is a directory, not a file");
+}
+
 TEST(YamlNode, MissingFileIsAnError) {
   const InputError e = ErrorOf([] { Node::LoadFile("/nonexistent/ftc.yaml"); });
   EXPECT_EQ(e.file(), "/nonexistent/ftc.yaml");
