@@ -21,7 +21,8 @@ using report::VerticalLine;
 constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr int kBlack = -1;
 constexpr int kMidGrey = -3;
-constexpr int kRed = 3;  // palette index of the plot writer's series colours
+constexpr int kGreen = 2;  // palette indices of the plot writer's series colours
+constexpr int kRed = 3;
 constexpr int kLegendWidth = 190;  // pixels right of the panels for their legends
 
 std::string Format(const char* fmt, double v) {
@@ -30,9 +31,9 @@ std::string Format(const char* fmt, double v) {
   return buf;
 }
 
-// "hexa, controller ftc, fdd runtime: recovered 2.9 s after the last fault, RMS error 0.48 m
-// after the fault"; for a circle (tracking, where recovery to within 0.1 m is not expected)
-// the time-referenced and contour RMS errors.
+// "hexa, fdd runtime: recovered 2.9 s after the last fault, RMS error 0.480 m"; for a circle
+// (tracking, where recovery to within 0.1 m is not expected) the time-referenced and contour
+// RMS errors. The errors are the metrics' (run.h): after the first fault onset.
 std::string RunSubtitle(const Scenario& sc, const RunResult& r) {
   const Metrics& m = r.metrics;
   std::string verdict;
@@ -41,19 +42,22 @@ std::string RunSubtitle(const Scenario& sc, const RunResult& r) {
   } else if (sc.reference.type == ReferenceSpec::Type::kCircle) {
     verdict = "RMS error " + Format("%.3f", m.rms_position_error_m) + " m, contour error " +
               Format("%.3f", m.rms_contour_error_m) + " m";
+    if (!sc.faults.empty()) verdict += " after the fault";
   } else if (m.recovered) {
-    verdict = "recovered " + Format("%.1f", m.recovery_time_s) + " s after the last fault, " +
-              "RMS error " + Format("%.3f", m.rms_position_error_m) + " m";
+    verdict = (sc.faults.empty() ? std::string("holds the reference")
+                                 : "recovered " + Format("%.1f", m.recovery_time_s) +
+                                       " s after the last fault") +
+              ", RMS error " + Format("%.3f", m.rms_position_error_m) + " m";
   } else {
     verdict = "not recovered, RMS error " + Format("%.3f", m.rms_position_error_m) + " m";
+    if (!sc.faults.empty()) verdict += " after the fault";
   }
-  if (!m.crashed && !sc.faults.empty()) verdict += " after the fault";
-  return report::EscapeText(r.airframe + ", controller " + r.controller + ", fdd " + r.fdd +
-                            ": " + verdict);
+  return report::EscapeText(r.airframe + ", fdd " + r.fdd + ": " + verdict);
 }
 
-// Fault onsets (dashed grey), ends of ramps (dotted grey) and the crash (dashed red); the first
-// of each kind carries the legend label.
+// Fault onsets (short dashes, grey), ends of ramps (long dashes, grey), start and end of a wind
+// gust (long dashes, green) and the crash (short dashes, red); the first of each kind carries
+// the legend label.
 std::vector<VerticalLine> EventLines(const Scenario& sc, const RunResult& r) {
   std::vector<double> onsets, ramp_ends;
   for (const Fault& f : sc.faults) {
@@ -72,6 +76,10 @@ std::vector<VerticalLine> EventLines(const Scenario& sc, const RunResult& r) {
   }
   for (std::size_t k = 0; k < ramp_ends.size(); ++k) {
     lines.push_back({k == 0 ? "end of ramp" : "", ramp_ends[k], kMidGrey, 3, 1.2});
+  }
+  if (sc.wind.enabled) {
+    lines.push_back({"wind gust", sc.wind.onset_s, kGreen, 3, 1.5});
+    lines.push_back({"", sc.wind.onset_s + sc.wind.duration_s, kGreen, 3, 1.5});
   }
   if (r.metrics.crashed) {
     lines.push_back({"crash (" + r.metrics.crash_reason + ")", r.metrics.crash_time_s, kRed, 2,
@@ -119,7 +127,7 @@ class Builder {
 
   Figure Base(const std::string& what, int rows, int cols, int height) const {
     Figure f;
-    f.title = report::EscapeText(r_.scenario) + ": " + what;
+    f.title = report::EscapeText(r_.scenario + ", " + r_.controller) + ": " + what;
     f.subtitle = RunSubtitle(sc_, r_);
     f.rows = rows;
     f.cols = cols;
@@ -224,7 +232,7 @@ class Builder {
 
   // The x-y path against the reference circle, equal scales on both axes.
   Figure Path() const {
-    Figure f = Base("x-y path", 1, 1, 850);
+    Figure f = Base("x-y path", 1, 1, 900);
     f.width = 1000;
     f.outside_legend_width = kLegendWidth + 20;
     Panel p;
@@ -283,7 +291,7 @@ class Builder {
     p.series.push_back(marker("start", "o", 2, t_.front()));
     if (!sc_.faults.empty()) p.series.push_back(marker("fault onset", "x", kRed, sc_.FirstFaultTime()));
     p.series.push_back(marker(r_.metrics.crashed ? "crash" : "end", "+", 4, t_.back()));
-    // Equal scales: the same span on both axes, centred on the data, for a square panel.
+    // Equal scales: the same span on both axes, centred on the data, in a square frame.
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
     for (const Series& s : p.series) {
       for (std::size_t k = 0; k < s.x.size(); ++k) {
@@ -298,11 +306,7 @@ class Builder {
     const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
     p.x_range = std::make_pair(cx - half, cx + half);
     p.y_range = std::make_pair(cy - half, cy + half);
-    // Square plot area: page width minus margins and legend equals page height minus margins,
-    // title and subtitle (the plot writer's margins: 110 + 25 px across; 75 + 40 px, 7% of the
-    // height and 30 px down).
-    const double plot_w = f.width - 135.0 - f.outside_legend_width;
-    f.height = static_cast<int>(std::lround((plot_w + 145.0) / 0.93));
+    p.equal_scales = true;
     f.panels.push_back(std::move(p));
     return f;
   }

@@ -10,11 +10,12 @@
 //                  LAE used by the controller (solid) against the true LAE (dashed) (Fig. 7)
 //   STEM_gains     scheduled K_z, K_phi, K_theta, K_psi (1/s^2), one panel each (Fig. 8)
 //   STEM_path      circle references only: the x-y path against the reference circle, equal
-//                  axis scales, start, fault onsets and end marked (Fig. 12)
+//                  axis scales, start, first fault onset and end marked (Fig. 12)
 //
 // STEM is RunStem(): "<scenario>_<controller>" with '+' written '_' (case1_ftc_mrac). Every
 // time panel spans [0, duration_s] of the scenario, so a crashed run ends where it crashed;
-// vertical dashed lines mark each fault onset (and the end of a ramp), a red one the crash.
+// vertical dashed lines mark each fault onset (long dashes: the end of a ramp), green ones the
+// start and end of a wind gust, a red one the crash.
 //
 // Decimation: the log holds one row per plant step (20,000 rows for 20 s at 1 kHz). Each series
 // is reduced to at most max_points points by min-max decimation: the samples are cut into

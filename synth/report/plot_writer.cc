@@ -24,7 +24,7 @@ constexpr int kFirstFill = 3;
 constexpr int kNumFills = 4;
 constexpr int kFirstColor = 7;
 constexpr int kNumColors = 8;
-constexpr double kSubtitleHeight = 30.0;  // pixels added above the panels by a subtitle
+constexpr double kSubtitleHeight = 36.0;  // pixels added above the panels by a subtitle
 
 void SetPalette() {
   plscmap0n(16);
@@ -199,7 +199,13 @@ void DrawLegend(const Panel& p) {
 
 void DrawPanel(const Panel& p, double vx0, double vx1, double vy0, double vy1) {
   const Window w = PanelWindow(p);
-  plvpor(vx0, vx1, vy0, vy1);
+  if (p.equal_scales && w.x1 != w.x0) {
+    // The largest viewport inside the cell whose shape gives one unit the same length on both
+    // axes (plvpas: aspect = height / width), centred.
+    plvpas(vx0, vx1, vy0, vy1, std::abs((w.y1 - w.y0) / (w.x1 - w.x0)));
+  } else {
+    plvpor(vx0, vx1, vy0, vy1);
+  }
   plwind(w.x0, w.x1, w.y0, w.y1);
   for (const auto& r : p.regions) {
     std::vector<PLFLT> x, y;
@@ -287,8 +293,8 @@ void Render(const Figure& f, const char* device, const std::string& file) {
     plvpor(0.0, 1.0, 0.0, 1.0);
     plwind(0.0, 1.0, 0.0, 1.0);
     plcol0(kBlack);
-    plschr(0.0, 0.95);
-    plmtex("t", f.title.empty() ? -1.6 : -3.7, 0.5, 0.5, f.subtitle.c_str());
+    plschr(0.0, 0.85);
+    plmtex("t", f.title.empty() ? -1.6 : -4.6, 0.5, 0.5, f.subtitle.c_str());
     plschr(0.0, 1.0);
   }
   plend();

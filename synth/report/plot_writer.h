@@ -59,12 +59,14 @@ struct Panel {
   std::vector<Region> regions;
   std::vector<Series> series;
   std::vector<VerticalLine> vertical_lines;  // do not widen the x range
+  bool equal_scales = false;     // one unit as long on both axes (a path in a plane): the frame
+                                 // shrinks to the largest such rectangle in its cell, centred
   LegendPosition legend = LegendPosition::kTopRight;
 };
 
 struct Figure {
   std::string title;             // above all panels
-  std::string subtitle;          // a smaller second line under the title (adds 30 pixels)
+  std::string subtitle;          // a smaller second line under the title (adds 36 pixels)
   int rows = 1, cols = 1;        // panels fill the grid row by row
   std::vector<Panel> panels;
   int width = 1000, height = 750;  // pixels (PNG) / points (SVG)

@@ -109,8 +109,8 @@ TEST(RunPlots, Case1FiguresMatchTheLog) {
     const report::Figure& fig = figs[f].figure;
     ASSERT_EQ(fig.panels.size(), expect_panels[f]) << figs[f].name;
     EXPECT_EQ(fig.rows * fig.cols, static_cast<int>(expect_panels[f])) << figs[f].name;
-    EXPECT_NE(fig.title.find("case1"), std::string::npos);
-    EXPECT_NE(fig.subtitle.find("controller ftc"), std::string::npos);
+    EXPECT_EQ(fig.title.rfind("case1, ftc: ", 0), 0u) << fig.title;
+    EXPECT_EQ(fig.subtitle.rfind("hexa, fdd runtime: recovered ", 0), 0u) << fig.subtitle;
     for (std::size_t p = 0; p < fig.panels.size(); ++p) {
       const report::Panel& panel = fig.panels[p];
       EXPECT_EQ(panel.series.size(), expect_series[f][p]) << figs[f].name << " panel " << p;
@@ -182,6 +182,36 @@ TEST(RunPlots, Case2MarksBothRotorLosses) {
   EXPECT_EQ(lines[1].label, "");  // one legend entry for the kind
 }
 
+TEST(RunPlots, RampEndAndWindGustAreMarked) {
+  // A ramp from 1 s to 2.5 s and a gust over [2, 2.5] s: lines at the onset, the end of the
+  // ramp, and the gust's start and end, in that order; the yaw panel shows the 0.3 rad
+  // reference in degrees.
+  CaseRun run{LoadScenarioString("name: rampwind\nairframe: hexa\nduration_s: 3\n"
+                                 "reference: {type: hover, position: [0, 0, 1], yaw: 0.3}\n"
+                                 "faults:\n  - {rotor: 2, lae: 0.3, onset_s: 1, ramp_s: 1.5}\n"
+                                 "wind: {onset_s: 2, duration_s: 0.5, force_n: [1, 0, 0]}\n",
+                                 "rampwind.yaml"),
+              {}};
+  run.r = RunScenario(run.sc);
+  const auto figs = BuildRunFigures(run.sc, run.r);
+  ASSERT_EQ(figs.size(), 5u);
+  const auto& lines = PanelOf(figs, "lve", 1).vertical_lines;
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[0].x, 1.0);
+  EXPECT_EQ(lines[0].label, "fault onset");
+  EXPECT_EQ(lines[1].x, 2.5);
+  EXPECT_EQ(lines[1].label, "end of ramp");
+  EXPECT_EQ(lines[2].x, 2.0);
+  EXPECT_EQ(lines[2].label, "wind gust");
+  EXPECT_EQ(lines[3].x, 2.5);
+  EXPECT_EQ(lines[3].label, "");
+  const auto& yaw = PanelOf(figs, "attitude", 2);
+  ASSERT_EQ(yaw.series.size(), 2u);
+  EXPECT_NEAR(yaw.series[1].y.front(), 0.3 * 180.0 / M_PI, 1e-12);
+  EXPECT_EQ(yaw.series[1].y.size(), 2u);  // a constant: its two ends
+  EXPECT_NE(figs[0].figure.subtitle.find("hexa, fdd runtime: "), std::string::npos);
+}
+
 TEST(RunPlots, CrashedRunEndsAtTheCrashLine) {
   const CaseRun run = RunCase("case1.yaml", ControllerKind::kNominal);
   ASSERT_TRUE(run.r.metrics.crashed);  // the verdict (tests/sim/verification_test.cc)
@@ -217,6 +247,7 @@ TEST(RunPlots, Case3PathAgainstTheCircle) {
   EXPECT_EQ(path.x.front(), run.r.log.front().pos[0]);
   EXPECT_EQ(path.y.back(), run.r.log.back().pos[1]);
   // Equal scales: the same span on both axes, containing every point.
+  EXPECT_TRUE(p.equal_scales);
   ASSERT_TRUE(p.x_range && p.y_range);
   EXPECT_NEAR(p.x_range->second - p.x_range->first, p.y_range->second - p.y_range->first,
               1e-12);
