@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
   app.add_option("--seed", synth.seed, "Seed of the random starts (default 1)");
   app.add_option("--threads", synth.threads, "Threads (default: all cores)");
   app.add_option("--solver", synth.solver, "Inner solver: slsqp (default) or ipopt");
+  app.add_option("--max-evaluations", synth.max_evaluations,
+                 "Inner solver evaluation budget per refinement round (default 400)");
   app.add_option("--gains-out", synth.gains_out, "Write the tuned gains (YAML) there");
   app.add_option("--output-dir", synth.output_dir,
                  "Write the header and report into this folder instead of the config's paths");
@@ -109,6 +111,7 @@ int main(int argc, char** argv) {
       synth.json = synth_json;
       const ftc::cli::SynthesizeOutcome r = ftc::cli::RunSynthesizeCommand(synth);
       std::fputs(r.text.c_str(), stdout);
+      if (!r.feasible) std::fprintf(stderr, "ftcsynth: %s\n", r.failure.c_str());
       return r.feasible ? 0 : 1;
     }
     std::fputs(app.help().c_str(), stdout);

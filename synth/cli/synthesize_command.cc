@@ -2,7 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "synth/io/atomic_write.h"
@@ -12,6 +16,8 @@
 #include "synth/design/synthesis.h"
 #include "synth/io/input_error.h"
 #include "synth/io/json.h"
+#include "synth/io/yaml_node.h"
+#include "synth/multicopter/loop_model.h"
 #include "synth/report/evaluation_report.h"
 #include "synth/report/plots.h"
 
@@ -62,9 +68,152 @@ void Write(const std::string& path, const std::string& text) {
   }
 }
 
+// Where a path came from, for the error message: a config key with its line, or an option.
+struct PathOrigin {
+  std::string file;
+  int line = 0;
+  std::string key;
+};
+
+// The nearest existing ancestor folder of `p` (p itself excluded); "." for a relative path
+// whose ancestors do not exist.
+std::filesystem::path ExistingAncestor(const std::filesystem::path& p) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path a = p.parent_path();
+  while (!a.empty() && !fs::exists(a, ec)) a = a.parent_path();
+  return a.empty() ? fs::path(".") : a;
+}
+
+void CheckAncestor(const std::filesystem::path& p, const PathOrigin& at) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path a = ExistingAncestor(p);
+  if (!fs::is_directory(a, ec)) {
+    throw io::InputError(at.file, at.line, at.key, p.string(), "'" + a.string() + "' is not a folder");
+  }
+  if (::access(a.c_str(), W_OK | X_OK) != 0) {
+    throw io::InputError(at.file, at.line, at.key, p.string(),
+                         "cannot write in folder '" + a.string() + "': " + std::strerror(errno));
+  }
+}
+
+void CheckOutputFile(const std::string& path, const PathOrigin& at) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path p(path);
+  if (fs::is_directory(p, ec)) throw io::InputError(at.file, at.line, at.key, path, "is a folder, not a file");
+  if (fs::exists(p, ec) && !fs::is_regular_file(p, ec)) {
+    throw io::InputError(at.file, at.line, at.key, path, "exists and is not a regular file");
+  }
+  CheckAncestor(p, at);
+}
+
+void CheckOutputFolder(const std::string& dir, const PathOrigin& at) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path p(dir);
+  if (fs::exists(p, ec)) {
+    if (!fs::is_directory(p, ec)) throw io::InputError(at.file, at.line, at.key, dir, "exists and is not a folder");
+    if (::access(p.c_str(), W_OK | X_OK) != 0) {
+      throw io::InputError(at.file, at.line, at.key, dir, std::string("cannot write in it: ") + std::strerror(errno));
+    }
+    return;
+  }
+  CheckAncestor(p, at);
+}
+
+// The line of the top-level key in the config file (0 when not found).
+int TopKeyLine(const std::string& config_file, const std::string& key) {
+  try {
+    const io::Node root = io::Node::LoadFile(config_file);
+    if (const auto k = root.Optional(key)) return k->line();
+  } catch (const std::exception&) {
+  }
+  return 0;
+}
+
+// The line of output.<key> in the config file (0 when not found).
+int OutputKeyLine(const std::string& config_file, const std::string& key) {
+  try {
+    const io::Node root = io::Node::LoadFile(config_file);
+    if (const auto o = root.Optional("output")) {
+      if (const auto k = o->Optional(key)) return k->line();
+    }
+  } catch (const std::exception&) {
+  }
+  return 0;
+}
+
 }  // namespace
 
-SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o) {
+void CheckOutputPaths(const config::DesignConfig& config, const SynthesizeOptions& o) {
+  const bool redirected = !o.output_dir.empty();
+  auto origin = [&](const std::string& key) {
+    if (redirected) return PathOrigin{"<command line>", 0, "--output-dir"};
+    return PathOrigin{config.file, OutputKeyLine(config.file, key), "output." + key};
+  };
+  if (redirected) CheckOutputFolder(o.output_dir, PathOrigin{"<command line>", 0, "--output-dir"});
+  if (!config.header_path.empty()) CheckOutputFile(config.header_path, origin("header"));
+  if (!config.report_path.empty()) CheckOutputFile(config.report_path, origin("report"));
+  if (!o.gains_out.empty()) {
+    const PathOrigin at{"<command line>", 0, "--gains-out"};
+    namespace fs = std::filesystem;
+    for (const std::string* other : {&config.header_path, &config.report_path}) {
+      if (!other->empty() && fs::weakly_canonical(*other) == fs::weakly_canonical(o.gains_out)) {
+        throw io::InputError(at.file, at.line, at.key, o.gains_out, "would overwrite " + *other);
+      }
+    }
+    CheckOutputFile(o.gains_out, at);
+  }
+  if (!o.report_dir.empty()) CheckOutputFolder(o.report_dir, PathOrigin{"<command line>", 0, "--report"});
+}
+
+EmitOutcome EmitDesignOutputs(const config::DesignConfig& config,
+                              const control::GainSchedule& schedule,
+                              const design::Evaluation& e, const SynthesizeOptions& o) {
+  EmitOutcome out;
+  // The last gate: never a file from gains that fail the independent stability check.
+  out.check = design::CheckClosedLoopStability(config, schedule);
+  if (!out.check.stable) return out;
+  // Everything is generated before the first write, so that a generator error leaves no file.
+  std::string header;
+  if (!config.header_path.empty()) {
+    try {
+      header = codegen::GenerateHeader(config.name, "", config.gravity, config.airframe, schedule,
+                                       FTC_VERSION_STRING);
+    } catch (const std::invalid_argument& ex) {
+      // The inputs were checked up front, so this is the design failing a check of the
+      // generator (e.g. the MRAC reference model A - B Upsilon_0 K_0 not Hurwitz): a failure.
+      out.error = std::string("cannot generate the header: ") + ex.what();
+      return out;
+    }
+  }
+  if (!o.gains_out.empty()) {
+    Write(o.gains_out, GainsYaml(schedule, config.name));
+    out.files.push_back(o.gains_out);
+  }
+  if (!config.header_path.empty()) {
+    Write(config.header_path, header);
+    out.files.push_back(config.header_path);
+  }
+  if (!config.report_path.empty()) {
+    io::Json j = report::EvaluationJson(e);
+    j["feasible"] = true;
+    j["gains"] = GainsJson(schedule);
+    Write(config.report_path, j.Dump(2) + "\n");
+    out.files.push_back(config.report_path);
+  }
+  if (!o.report_dir.empty()) {
+    report::PrepareOutputFolder(o.report_dir);
+    const auto stems = report::WriteReportPlots(config, schedule, o.report_dir);
+    out.files.push_back(fmt::format("{} plots (PNG and SVG) to {}", stems.size(), o.report_dir));
+  }
+  out.written = true;
+  return out;
+}
+
+SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o, const design::TuneFunction& tune) {
   config::DesignConfig config = config::LoadDesignConfig(o.config_path);
   if (!o.output_dir.empty()) {
     const std::filesystem::path dir(o.output_dir);
@@ -83,8 +232,21 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o) {
     throw io::InputError(config.file, 1, "name", config.name,
                          "expected a C++ identifier (it names the header's namespace)");
   }
-  // A bad --report folder is bad input: rejected before the synthesis runs.
-  if (!o.report_dir.empty()) report::PrepareOutputFolder(o.report_dir);
+  // The header (with its MRAC model) needs every loop: checked now, not after the synthesis.
+  if (!config.header_path.empty()) {
+    std::string missing;
+    for (const auto kind : {multicopter::LoopKind::kXPitch, multicopter::LoopKind::kYRoll,
+                            multicopter::LoopKind::kZ, multicopter::LoopKind::kPsi}) {
+      bool found = false;
+      for (const auto& l : config.loops) found = found || l.kind == kind;
+      if (!found) missing += std::string(missing.empty() ? "" : ", ") + multicopter::LoopKindName(kind);
+    }
+    if (!missing.empty()) {
+      throw io::InputError(config.file, TopKeyLine(config.file, "loops"), "loops", missing,
+                           "a header (output.header) needs the four loops x_pitch, y_roll, z and "
+                           "psi; missing");
+    }
+  }
   tuner::TunerOptions t;
   t.random_starts = config.starts;
   t.seed = config.seed;
@@ -96,59 +258,83 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o) {
   } else if (o.solver != "slsqp") {
     throw io::InputError("<command line>", 0, "--solver", o.solver, "expected slsqp or ipopt");
   }
+  if (o.max_evaluations == 0 || o.max_evaluations < -1) {
+    throw io::InputError("<command line>", 0, "--max-evaluations", std::to_string(o.max_evaluations),
+                         "expected a positive number of evaluations");
+  }
+  if (o.max_evaluations > 0) t.inner.max_evaluations = o.max_evaluations;
+  // Every output path is checked before any work: a bad one is exit 2 with nothing computed.
+  CheckOutputPaths(config, o);
   if (!o.quiet) t.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-  const design::SynthesisResult s = design::Synthesize(config, t);
+  const design::SynthesisResult s = design::Synthesize(config, t, tune);
   const design::Evaluation e = design::EvaluateDesign(config, s.schedule);
+  // Files are written only for a feasible design (the tuner's certificate: stable at every
+  // design point, hard goals met) that also passes the independent stability check of
+  // EmitDesignOutputs: never a header with gains that fail it.
+  EmitOutcome emitted;
+  if (s.feasible) {
+    emitted = EmitDesignOutputs(config, s.schedule, e, o);
+  } else {
+    emitted.check = design::CheckClosedLoopStability(config, s.schedule);
+  }
+  const std::vector<std::string> check_failures = emitted.check.Failures();
   SynthesizeOutcome out;
-  out.feasible = s.feasible;
+  out.feasible = s.feasible && emitted.written;
+  if (!out.feasible) {
+    out.failure = "synthesis failed, no files written";
+    for (const auto& l : s.loops) {
+      if (!l.failures.empty()) {
+        out.failure += fmt::format(": loop {}: {}", l.loop, l.failures.front());
+        const std::size_t more = l.failures.size() - 1;
+        if (more > 0) out.failure += fmt::format(" (and {} more)", more);
+        break;
+      }
+    }
+    if (s.feasible && !check_failures.empty()) {
+      out.failure += ": independent stability check: " + check_failures.front();
+    }
+    if (s.feasible && !emitted.error.empty()) out.failure += ": " + emitted.error;
+  }
   if (o.json) {
     io::Json j = report::EvaluationJson(e);
-    j["feasible"] = s.feasible;
+    j["feasible"] = out.feasible;
+    io::Json failures = io::Json::MakeObject();
+    for (const auto& l : s.loops) {
+      if (l.failures.empty()) continue;
+      io::Json lines = io::Json::MakeArray();
+      for (const auto& f : l.failures) lines.push_back(f);
+      failures[l.loop] = std::move(lines);
+    }
+    j["failures"] = std::move(failures);
+    io::Json stability = io::Json::MakeArray();
+    for (const auto& f : check_failures) stability.push_back(f);
+    j["stability_check_failures"] = std::move(stability);
+    if (!emitted.error.empty()) j["error"] = emitted.error;
     j["seconds"] = s.seconds;
     out.text = j.Dump(2) + "\n";
   } else {
     out.text = report::FormatEvaluation(e);
     for (const auto& l : s.loops) {
-      out.text += fmt::format("{}: {} starts, best {}, certified worst soft {:.4g}, {:.2f} s\n",
+      out.text += fmt::format("{}: {} starts, best {}, certified worst soft {:.4g}, {:.2f} s{}\n",
                               l.loop, l.result.starts.size(), l.result.best_start,
-                              l.result.certified.worst_soft, l.seconds);
+                              l.result.certified.worst_soft, l.seconds,
+                              l.result.feasible ? "" : ", INFEASIBLE");
     }
-    out.text += fmt::format("synthesis {} in {:.2f} s\n", s.feasible ? "feasible" : "INFEASIBLE",
+    out.text += fmt::format("synthesis {} in {:.2f} s\n", out.feasible ? "feasible" : "INFEASIBLE",
                             s.seconds);
-  }
-  // Files are written only for a feasible design (stable at every design point, hard goals
-  // met): never a header with gains that fail the stability check. Each write is atomic.
-  // What was written is listed after the tables (not in --json mode, whose output is one
-  // JSON object).
-  auto wrote = [&](const std::string& what) {
-    if (!o.json) out.text += "wrote " + what + "\n";
-  };
-  if (s.feasible) {
-    if (!o.gains_out.empty()) Write(o.gains_out, GainsYaml(s.schedule, config.name));
-    if (!config.header_path.empty()) {
-      std::string header;
-      try {
-        header = codegen::GenerateHeader(config.name, "", config.gravity, config.airframe,
-                                         s.schedule, FTC_VERSION_STRING);
-      } catch (const std::invalid_argument& e) {
-        throw io::InputError(config.file, 0, "", "", std::string("cannot generate the header: ") + e.what());
-      }
-      Write(config.header_path, header);
-      wrote(config.header_path);
+    for (const auto& l : s.loops) {
+      for (const auto& f : l.failures) out.text += "  " + l.loop + ": " + f + "\n";
     }
-    if (!config.report_path.empty()) {
-      io::Json j = report::EvaluationJson(e);
-      j["feasible"] = s.feasible;
-      j["gains"] = GainsJson(s.schedule);
-      Write(config.report_path, j.Dump(2) + "\n");
-      wrote(config.report_path);
+    if (s.feasible && !emitted.error.empty()) out.text += emitted.error + "\n";
+  if (s.feasible && !emitted.written && emitted.error.empty()) {
+      out.text += "the final gains fail the independent stability check:\n";
+      for (const auto& f : check_failures) out.text += "  " + f + "\n";
     }
-    if (!o.report_dir.empty()) {
-      const auto stems = report::WriteReportPlots(config, s.schedule, o.report_dir);
-      wrote(fmt::format("{} plots (PNG and SVG) to {}", stems.size(), o.report_dir));
+    if (out.feasible) {
+      for (const auto& f : emitted.files) out.text += "wrote " + f + "\n";
+    } else {
+      out.text += "no files written: the design is not feasible\n";
     }
-  } else if (!o.json) {
-    out.text += "no files written: the design is not feasible\n";
   }
   return out;
 }

@@ -1,5 +1,7 @@
 #include "synth/design/synthesis.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 
@@ -45,7 +47,37 @@ control::LoopGains GainsFromParameters(const LoopDesign& design, const Eigen::Ve
   return g;
 }
 
-SynthesisResult Synthesize(const config::DesignConfig& config, const tuner::TunerOptions& options) {
+std::vector<std::string> DescribeFailures(const tuner::TuningProblem& problem,
+                                          const tuner::TunerResult& result) {
+  std::vector<std::string> out;
+  const tuner::CertifiedValues& c = result.certified;
+  if (c.abscissa.size() != problem.points.size() || c.values.size() != problem.points.size()) {
+    out.push_back(fmt::format("the optimiser returned no certified values ({} of {} models)",
+                              c.abscissa.size(), problem.points.size()));
+    return out;
+  }
+  for (std::size_t p = 0; p < problem.points.size(); ++p) {
+    const auto& point = problem.points[p];
+    const double a = c.abscissa[p];
+    if (!(a < -problem.min_decay)) {
+      out.push_back(fmt::format("model gamma = {:g}: unstable, spectral abscissa {:.6g} (required < -{:g})",
+                                point.label, a, problem.min_decay));
+    }
+    for (std::size_t g = 0; g < point.goals.size() && g < c.values[p].size(); ++g) {
+      const goals::Requirement& req = point.goals[g].requirement();
+      const double v = c.values[p][g];
+      if (req.hard && !(v <= 1.0)) {
+        out.push_back(fmt::format("model gamma = {:g}: hard goal {} ({}) = {:.6g} (required <= 1)",
+                                  point.label, req.id, goals::GoalTypeName(req.type), v));
+      }
+    }
+  }
+  if (out.empty() && !result.feasible) out.push_back("the optimiser reported failure");
+  return out;
+}
+
+SynthesisResult Synthesize(const config::DesignConfig& config, const tuner::TunerOptions& options,
+                           const TuneFunction& tune) {
   SynthesisResult out;
   const auto t0 = std::chrono::steady_clock::now();
   for (const auto& loop : config.loops) {
@@ -58,8 +90,13 @@ SynthesisResult Synthesize(const config::DesignConfig& config, const tuner::Tune
     }
     LoopSynthesis ls;
     ls.loop = loop.name;
-    ls.result = tuner::Tune(problem, options);
+    ls.result = tune(problem, options);
+    if (ls.result.x.size() != problem.num_params) {  // a failed optimiser may return nothing
+      ls.result.feasible = false;
+      ls.result.x = problem.initial;
+    }
     ls.gains = GainsFromParameters(design, ls.result.x);
+    if (!ls.result.feasible) ls.failures = DescribeFailures(problem, ls.result);
     ls.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     out.feasible = out.feasible && ls.result.feasible;
     out.schedule.loops.push_back(ls.gains);

@@ -10,6 +10,7 @@
 // controller K(gamma) = K_0), random starts are normal around it with a standard deviation of
 // max(1, |K_0|, |start|) per gain entry, parameters are bounded to +-1e4.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,12 @@ struct LoopSynthesis {
   control::LoopGains gains;
   tuner::TunerResult result;
   double seconds = 0.0;
+  // Why the loop is infeasible (empty when feasible), one line per failing model: unstable
+  // models with their certified spectral abscissa against the tuner's bound -min_decay, and
+  // hard goals above 1 with their certified value, e.g.
+  //   "model gamma = 0.8: unstable, spectral abscissa 0.0312 (required < -1e-07)"
+  //   "model gamma = 0: hard goal 3 (poles) = 4.21 (required <= 1)"
+  std::vector<std::string> failures;
 };
 
 struct SynthesisResult {
@@ -39,6 +46,17 @@ tuner::TuningProblem MakeTuningProblem(const LoopDesign& design);
 // The loop's gains for a parameter vector of MakeTuningProblem(design).
 control::LoopGains GainsFromParameters(const LoopDesign& design, const Eigen::VectorXd& x);
 
-SynthesisResult Synthesize(const config::DesignConfig& config, const tuner::TunerOptions& options);
+// The tuner run on each loop's problem: tuner::Tune by default. A test seam (documented in the
+// README's "Synthesis failure modes"): tests pass a stand-in optimiser that fails or reports a
+// wrong result, to check that the failure is reported and that nothing is written.
+using TuneFunction =
+    std::function<tuner::TunerResult(const tuner::TuningProblem&, const tuner::TunerOptions&)>;
+
+// Why a tuner result is infeasible (LoopSynthesis::failures) for `problem`.
+std::vector<std::string> DescribeFailures(const tuner::TuningProblem& problem,
+                                          const tuner::TunerResult& result);
+
+SynthesisResult Synthesize(const config::DesignConfig& config, const tuner::TunerOptions& options,
+                           const TuneFunction& tune = tuner::Tune);
 
 }  // namespace ftc::design

@@ -35,3 +35,10 @@ endforeach()
 ftc_add_test(cli_evaluate_test SOURCES evaluate_test.cc LIBS yaml-cpp)
 target_compile_definitions(cli_evaluate_test PRIVATE FTCSYNTH_EXE="$<TARGET_FILE:ftcsynth>")
 add_dependencies(cli_evaluate_test ftcsynth)
+
+# Synthesis failure modes (failure_inputs/) and the up-front output path checks, end to end.
+ftc_add_test(cli_synthesize_failure_test SOURCES synthesize_failure_test.cc LIBS yaml-cpp)
+target_compile_definitions(cli_synthesize_failure_test PRIVATE FTCSYNTH_EXE="$<TARGET_FILE:ftcsynth>")
+add_dependencies(cli_synthesize_failure_test ftcsynth)
+# The output path in-process: unstable gains refused, the optimiser seam (failing, lying).
+ftc_add_test(cli_emit_outputs_test SOURCES emit_outputs_test.cc LIBS ftc::cli ftc::config)

@@ -1,1 +1,3 @@
 ftc_add_test(design_evaluation_test SOURCES evaluation_test.cc LIBS ftc::design ftc::config)
+ftc_add_test(design_synthesis_stability_test SOURCES synthesis_stability_test.cc
+             LIBS ftc::design ftc::config)
