@@ -11,7 +11,16 @@
 // its thrust effectiveness is (1 - gamma_i) and the measured speed shows the fault (the paper
 // injects faults this way, section 5.1; gamma_i = 1 is a stopped rotor). The faulted command is
 // clipped to [0, kRotorSpeedMax]. With motor dynamics the speed follows it with a first-order
-// lag (separate up/down time constants, RotorS style), otherwise instantly.
+// lag (separate up/down time constants, RotorS style), otherwise instantly. A speed below
+// 1e-100 rad/s after a step is set to 0 (a stopped rotor; its lag would otherwise decay through
+// subnormal numbers, which are 10-100x slower to compute).
+// Integration: classical RK4 on the state [p, p', Phi, omega, w] with the rotor commands held over
+// the step (zero-order hold). Eq. (1) needs sin and cos of the Euler angles at each of the four
+// stages; the first stage calls std::sin/std::cos, the others shift them by the stage increment
+// d = a k_j (a = h/2, h/2, h) with the addition theorem, sin(e + d) = sin e + (sin e (cos d - 1)
+// + cos e sin d), sin d and cos d - 1 from their Taylor series to d^9 and d^10 (first omitted
+// terms below 1e-21 for |d| <= 1/16; larger increments, only in a tumble, call std::sin/cos).
+// This changes only rounding, not the equations: the measured saving is in bench/sim.
 // The airframe numbers come from the same generated header as the controller
 // (AirframeParams::FromHeader<AF>()); the true mass and inertia are the header's scaled by the
 // scenario (PlantOptions), while the controller keeps the header's nominal values.
@@ -76,7 +85,7 @@ class Plant {
   /// with equal thrusts (the exact equilibrium when the rotor moments cancel, e.g. symmetric
   /// layouts; otherwise it is only the starting point).
   void SetHover(const double (&pos)[3], double yaw);
-  void set_state(const PlantState& s) { x_ = s; }
+  void set_state(const PlantState& s);
   const PlantState& state() const { return x_; }
 
   /// One RK4 step of length h with the rotor speed commands `cmd` (n values, rad/s), the LAE of
@@ -95,22 +104,40 @@ class Plant {
   double mass() const { return m_; }
   const double (&inertia() const)[3] { return I_; }
   double hover_speed() const;
+  /// cos(phi) cos(theta) of the current state, the cosine of TiltAngle(state().euler) (the
+  /// same product of std::cos values, kept from the last step).
+  double cos_tilt() const { return trig_.c[0] * trig_.c[1]; }
 
  private:
+  /// sin and cos of the three Euler angles of a stage.
+  struct Trig {
+    double s[3], c[3];
+  };
+  static Trig TrigOf(const double (&euler)[3]);
+  /// Eqs. (1)-(4) on the flat state [pos vel euler rates w] with the stage's trig values.
+  void DerivativeFlat(const double* x, const Trig& tr, const double* target,
+                      const double (&force)[3], double* dx) const;
+
   AirframeParams af_;
   PlantOptions opt_;
   double m_;
   double I_[3];
   double tau_up_, tau_down_;
+  double inv_m_, inv_I_[3], inv_tau_up_, inv_tau_down_;  // reciprocals used by the derivative
   PlantState x_;
+  Trig trig_{};  // std::sin/std::cos of x_.euler
 };
 
-/// Tilt of the body z axis from the vertical: acos(cos(phi) cos(theta)) (rad).
-inline double TiltAngle(const double (&euler)[3]) {
-  double c = std::cos(euler[0]) * std::cos(euler[1]);
+/// Tilt from its cosine c = cos(phi) cos(theta): acos(c), c clamped to [-1, 1] (rad).
+inline double TiltFromCos(double c) {
   if (c > 1.0) c = 1.0;
   if (c < -1.0) c = -1.0;
   return std::acos(c);
+}
+
+/// Tilt of the body z axis from the vertical: acos(cos(phi) cos(theta)) (rad).
+inline double TiltAngle(const double (&euler)[3]) {
+  return TiltFromCos(std::cos(euler[0]) * std::cos(euler[1]));
 }
 
 }  // namespace ftc::sim

@@ -93,6 +93,7 @@ RunResult RunWithAirframe(const Scenario& sc, const RunOptions& opt) {
   long n_after = 0;
   double last_exceed = -1.0;  // last time (>= t_last_fault) the error exceeded the tolerance
   double e = 0.0;
+  double min_cos_tilt = 2.0;  // above any cosine: the first step sets the maximum tilt
 
   for (long k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) * h;
@@ -100,12 +101,19 @@ RunResult RunWithAirframe(const Scenario& sc, const RunOptions& opt) {
     // Metrics at t.
     double pr[3];
     sc.reference.At(t, pr);
-    const double tilt = TiltAngle(x.euler);
+    // Tilt: acos is decreasing, so the maximum tilt (and a tilt past 90 deg, which can only be
+    // a new maximum) needs acos only when cos(tilt) reaches a new minimum.
+    const double cos_tilt = plant.cos_tilt();  // = cos(phi) cos(theta) as in TiltAngle
+    double tilt = 0.0;
+    if (cos_tilt < min_cos_tilt) {
+      min_cos_tilt = cos_tilt;
+      tilt = TiltFromCos(cos_tilt);
+      m.max_tilt_deg = std::fmax(m.max_tilt_deg, tilt * 180.0 / std::numbers::pi);
+    }
     e = std::sqrt((x.pos[0] - pr[0]) * (x.pos[0] - pr[0]) + (x.pos[1] - pr[1]) * (x.pos[1] - pr[1]) +
                   (x.pos[2] - pr[2]) * (x.pos[2] - pr[2]));
-    bool finite = std::isfinite(e) && std::isfinite(tilt);
+    bool finite = std::isfinite(e) && std::isfinite(cos_tilt);
     for (int kk = 0; kk < 3; ++kk) finite = finite && std::isfinite(x.rates[kk]) && std::isfinite(x.vel[kk]);
-    m.max_tilt_deg = std::fmax(m.max_tilt_deg, tilt * 180.0 / std::numbers::pi);
     if (t >= m.fault_time_s) {
       const double c = sc.reference.ContourError(x.pos);
       sum_e2 += e * e;
@@ -149,7 +157,7 @@ RunResult RunWithAirframe(const Scenario& sc, const RunOptions& opt) {
       for (int i = 0; i < N; ++i) cmd_speed[i] = cmd.rotor_speed[i];
     }
     if (opt.keep_log && k % std::max(1, opt.log_every) == 0) {
-      LogRow row{};
+      LogRow& row = res.log.emplace_back();  // value-initialised (zeros), filled in place
       row.t = t;
       for (int kk = 0; kk < 3; ++kk) {
         row.pos[kk] = x.pos[kk];
@@ -176,7 +184,6 @@ RunResult RunWithAirframe(const Scenario& sc, const RunOptions& opt) {
       row.gains[2] = g.ktheta;
       row.gains[3] = g.kpsi;
       row.status = st.bits();
-      res.log.push_back(row);
     }
     double f[3];
     sc.wind.ForceAt(t + 0.5 * h, f);

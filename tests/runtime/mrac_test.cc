@@ -214,3 +214,66 @@ TEST(Mrac, LyapunovFunctionDecreasesWithTheCorrectedLaw) {
 }
 
 }  // namespace
+
+// The step multiplies Ad, Bd and B^T P within the loop blocks and projects theta_ii alone in
+// diagonal mode (mrac.h). Reference: the dense products and the 4-vector projection written
+// out here, on random finite data; every value must be bit-identical (EXPECT_EQ, no tolerance).
+template <typename S>
+void CheckBlockStepsAgainstDense() {
+  const S dt = S(0.001);
+  for (bool diagonal : {true, false}) {
+    ftc::Mrac<S, Hexa> m(dt);
+    ASSERT_TRUE(m.block_diagonal()) << "the paper's hexa MRAC matrices are block diagonal";
+    m.set_diagonal(diagonal);
+    const auto& ad = m.discrete_model().ad;
+    const auto& bd = m.discrete_model().bd;
+    const auto& btp = m.btp();
+    S gamma[4];
+    for (int j = 0; j < 4; ++j) gamma[j] = static_cast<S>(Hexa::kMracGamma[j]);
+    const S tmax = static_cast<S>(Hexa::kMracThetaMax), eps = static_cast<S>(Hexa::kMracProjEpsilon);
+    ftc::Vector<S, kN> xref{};
+    for (int i = 0; i < kN; ++i) xref.a[i][0] = S(0.01) * static_cast<S>(i);
+    m.reset(xref);
+    S theta[4][4] = {};
+    int n_active = 0;  // steps with the projection acting: the test must reach the bound
+    unsigned seed = 12345u;
+    auto uniform = [&seed]() {  // LCG in [-1, 1): deterministic, no <random> distribution
+      seed = seed * 1664525u + 1013904223u;
+      return static_cast<S>(static_cast<double>(seed >> 8) / 8388608.0 - 1.0);
+    };
+    for (int step = 0; step < 3000; ++step) {
+      ftc::Vector<S, kN> x{};
+      for (int i = 0; i < kN; ++i) x.a[i][0] = S(3) * uniform();
+      const S r[4] = {uniform(), S(2) * uniform(), S(2) * uniform(), uniform()};
+      const S v0[4] = {S(15) + uniform(), S(0.5) * uniform(), S(0.5) * uniform(), S(0.1) * uniform()};
+      const bool freeze = step % 7 == 3;
+      const ftc::Status st = m.update(x, r, v0, freeze);
+      // Dense reference of the same step.
+      bool active = false;
+      if (!freeze) {
+        for (int i = 0; i < 4; ++i) {
+          S bpe = S(0);
+          for (int k = 0; k < kN; ++k) bpe += btp.a[i][k] * (xref.a[k][0] - x.a[k][0]);
+          S y[4];
+          for (int j = 0; j < 4; ++j) y[j] = (diagonal && j != i) ? S(0) : -bpe * v0[j];
+          active = ftc::projected_step(theta[i], y, gamma, tmax, eps, dt) || active;
+        }
+      }
+      ftc::Vector<S, kN> next = ad * xref;
+      for (int i = 0; i < kN; ++i)
+        for (int j = 0; j < 4; ++j) next.a[i][0] += bd.a[i][j] * r[j];
+      xref = next;
+      ASSERT_EQ(st.has(ftc::StatusBit::kProjectionActive), active) << "step " << step;
+      n_active += active ? 1 : 0;
+      for (int i = 0; i < kN; ++i) ASSERT_EQ(m.reference_state()[i], xref.a[i][0]) << "step " << step;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) ASSERT_EQ(m.theta()[i][j], theta[i][j]) << "step " << step;
+    }
+    EXPECT_GT(n_active, 0) << "diagonal " << diagonal;
+  }
+}
+
+TEST(Mrac, BlockStepsAreBitIdenticalToDense) {
+  CheckBlockStepsAgainstDense<double>();
+  CheckBlockStepsAgainstDense<float>();
+}

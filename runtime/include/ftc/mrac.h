@@ -19,6 +19,18 @@
 // the caller passes freeze = true and Theta_hat is held (adaptation under saturation wound up and
 // crashed case 1 in the reference simulation, design.md). The reference model is discretised
 // exactly (zero-order hold on r) at construction; e is formed from x_ref(k) and x(k).
+//
+// Loop structure: the states of (18) are the four decoupled loops, z = [z zdot e_zI],
+// phi = [phi p], theta = [theta q], psi = [psi r e_psiI], and loop b takes only reference r_b and
+// input v_b, so A_ref, Ad = exp(A_ref dt), Bd and B^T P are block diagonal (constructed from
+// block-diagonal factors, the off-block entries are exact zeros). The constructor checks this;
+// then the step multiplies within the blocks only (26 + 10 + 10 products instead of 100 + 40 + 40).
+// For finite operands that is bit-identical to the dense products: each skipped term is +-0, and
+// a sum that starts at +0 is never -0 (round to nearest: a + (-a) = +0), so adding +-0 never
+// changes it (the controller rejects non-finite states before the MRAC sees them). A header whose
+// matrices are not block diagonal gets the dense products. Likewise, in diagonal mode a row
+// [0 .. theta_ii .. 0] (y_j = 0 for j != i) is projected as the scalar theta_ii: the same
+// arithmetic as the 4-vector projection with the zero terms left out.
 #pragma once
 
 #include "ftc/airframe_contract.h"
@@ -44,6 +56,7 @@ class Mrac {
     for (int j = 0; j < 4; ++j) gamma_[j] = static_cast<S>(AF::kMracGamma[j]);
     xref_ = State::zero();
     clear_theta();
+    block_diagonal_ = check_block_diagonal();
   }
 
   /// Structure of Theta_hat. Diagonal (default): Lambda is diagonal (eq. 18), so the ideal
@@ -56,6 +69,7 @@ class Mrac {
       for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j)
           if (i != j) theta_[i][j] = S(0);
+    update_off_diagonal_zero();
   }
   bool diagonal() const { return diagonal_; }
 
@@ -94,16 +108,38 @@ class Mrac {
       const State e = xref_ - x;
       for (int i = 0; i < 4; ++i) {
         S bpe = S(0);  // (B^T P e)_i
-        for (int k = 0; k < kN; ++k) bpe += btp_.a[i][k] * e.a[k][0];
-        S y[4];
-        for (int j = 0; j < 4; ++j) y[j] = (diagonal_ && j != i) ? S(0) : -bpe * v0[j];
-        if (projected_step(theta_[i], y, gamma_, theta_max_, eps_, dt_))
-          st.set(StatusBit::kProjectionActive);
+        if (block_diagonal_) {
+          bpe = block_dot(i, btp_.a[i], e);
+        } else {
+          for (int k = 0; k < kN; ++k) bpe += btp_.a[i][k] * e.a[k][0];
+        }
+        bool active;
+        if (diagonal_ && off_diagonal_zero_) {
+          S th[1] = {theta_[i][i]};
+          const S y[1] = {-bpe * v0[i]};
+          const S g[1] = {gamma_[i]};
+          active = projected_step(th, y, g, theta_max_, eps_, dt_);
+          theta_[i][i] = th[0];
+        } else {
+          S y[4];
+          for (int j = 0; j < 4; ++j) y[j] = (diagonal_ && j != i) ? S(0) : -bpe * v0[j];
+          active = projected_step(theta_[i], y, gamma_, theta_max_, eps_, dt_);
+        }
+        if (active) st.set(StatusBit::kProjectionActive);
       }
+      if (!diagonal_ || !off_diagonal_zero_) update_off_diagonal_zero();
     }
-    State next = disc_.ad * xref_;
-    for (int i = 0; i < kN; ++i)
-      for (int j = 0; j < 4; ++j) next.a[i][0] += disc_.bd.a[i][j] * r[j];
+    State next;
+    if (block_diagonal_) {
+      propagate_block<0>(r, next);
+      propagate_block<1>(r, next);
+      propagate_block<2>(r, next);
+      propagate_block<3>(r, next);
+    } else {
+      next = disc_.ad * xref_;
+      for (int i = 0; i < kN; ++i)
+        for (int j = 0; j < 4; ++j) next.a[i][0] += disc_.bd.a[i][j] * r[j];
+    }
     xref_ = next;
     return st;
   }
@@ -112,16 +148,65 @@ class Mrac {
   const S (&theta() const)[4][4] { return theta_; }
   const Discrete<S, kN, 4>& discrete_model() const { return disc_; }
   const Matrix<S, 4, kN>& btp() const { return btp_; }
+  /// True when Ad, Bd and B^T P are block diagonal by loop (the step then skips the zeros).
+  bool block_diagonal() const { return block_diagonal_; }
   /// For tests and warm starts: sets Theta_hat as given (no projection applied here).
   void set_theta(const S (&t)[4][4]) {
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) theta_[i][j] = t[i][j];
+    update_off_diagonal_zero();
   }
 
  private:
+  // First state of each loop block (z, phi, theta, psi) and the end, as in mrac_state().
+  static constexpr int kBlockBegin[5] = {0, 3, 5, 7, kN};
+  static constexpr int block_of(int k) {
+    return k < kBlockBegin[1] ? 0 : k < kBlockBegin[2] ? 1 : k < kBlockBegin[3] ? 2 : 3;
+  }
+
+  bool check_block_diagonal() const {
+    for (int i = 0; i < kN; ++i) {
+      for (int j = 0; j < kN; ++j)
+        if (block_of(i) != block_of(j) && disc_.ad.a[i][j] != S(0)) return false;
+      for (int j = 0; j < 4; ++j)
+        if (block_of(i) != j && (disc_.bd.a[i][j] != S(0) || btp_.a[j][i] != S(0))) return false;
+    }
+    return true;
+  }
+
+  // sum_{k in block B} row_k x_k, k ascending (compile-time bounds: unrolled).
+  template <int B>
+  static S block_dot_of(const S (&row)[kN], const State& x) {
+    S sum = S(0);
+    for (int k = kBlockBegin[B]; k < kBlockBegin[B + 1]; ++k) sum += row[k] * x.a[k][0];
+    return sum;
+  }
+  static S block_dot(int b, const S (&row)[kN], const State& x) {
+    switch (b) {
+      case 0: return block_dot_of<0>(row, x);
+      case 1: return block_dot_of<1>(row, x);
+      case 2: return block_dot_of<2>(row, x);
+      default: return block_dot_of<3>(row, x);
+    }
+  }
+  // Rows of block B of Ad x_ref + Bd r.
+  template <int B>
+  void propagate_block(const S (&r)[4], State& next) const {
+    for (int i = kBlockBegin[B]; i < kBlockBegin[B + 1]; ++i)
+      next.a[i][0] = block_dot_of<B>(disc_.ad.a[i], xref_) + disc_.bd.a[i][B] * r[B];
+  }
+
+  void update_off_diagonal_zero() {
+    off_diagonal_zero_ = true;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        if (j != i && theta_[i][j] != S(0)) off_diagonal_zero_ = false;
+  }
+
   void clear_theta() {
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) theta_[i][j] = S(0);
+    off_diagonal_zero_ = true;
   }
 
   Discrete<S, kN, 4> disc_;
@@ -132,6 +217,8 @@ class Mrac {
   S theta_[4][4];
   bool enabled_ = true;
   bool diagonal_ = true;
+  bool block_diagonal_ = false;
+  bool off_diagonal_zero_ = true;  // every theta_ij, i != j, is zero
 };
 
 }  // namespace ftc
