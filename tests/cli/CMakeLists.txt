@@ -28,8 +28,21 @@ foreach(config_file ${ftc_design_configs})
                    -DCONFIG=${config_file}
                    -DEXPECTED=${header}
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated_check/${config}
+                   -DTHREADS=2
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake)
-  set_tests_properties(generated_${config}_up_to_date PROPERTIES TIMEOUT 600)
+  set_tests_properties(generated_${config}_up_to_date PROPERTIES TIMEOUT 600
+                       FIXTURES_SETUP generated_${config}_run)
+  # Determinism (issue #8, point 6): a second run with one thread gives the same header and
+  # JSON report bytes as the up_to_date run (two threads), whose outputs it reuses.
+  add_test(NAME generated_${config}_deterministic
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftcsynth>
+                   -DCONFIG=${config_file}
+                   -DFIRST=${CMAKE_CURRENT_BINARY_DIR}/generated_check/${config}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated_check/${config}_threads1
+                   -DTHREADS=1
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_deterministic.cmake)
+  set_tests_properties(generated_${config}_deterministic PROPERTIES TIMEOUT 600
+                       FIXTURES_REQUIRED generated_${config}_run)
 endforeach()
 
 ftc_add_test(cli_evaluate_test SOURCES evaluate_test.cc LIBS yaml-cpp)
