@@ -266,7 +266,8 @@ ftc::Status counted_step(ftc::Controller<S, AF>& c, const ftc::VehicleState<S>& 
 }
 
 // P1-P5 over every configuration: 3 FDD modes x MRAC on/off x nominal/fault-aware allocation,
-// 12 controllers (and their twins) of 600 steps each, per airframe and scalar type.
+// 12 controllers (and their twins) of 600 steps each, per airframe and scalar type (10 headers
+// x 2 scalars x 7200 = 144000 checked periods in this test).
 TYPED_TEST(RuntimeProperty, RandomInputsKeepTheContract) {
   using S = typename TypeParam::S;
   using AF = typename TypeParam::AF;
@@ -285,6 +286,11 @@ TYPED_TEST(RuntimeProperty, RandomInputsKeepTheContract) {
         cfg.mrac_enabled = mrac == 1;
         cfg.fault_aware_allocation = fault_aware == 1;
         Draws<S, AF> draw(++seed);
+        // The remaining switches drawn per controller (full Theta-hat, adaptation under
+        // saturation, gains scheduled with the estimate under fault-aware allocation).
+        cfg.mrac_diagonal = draw.chance(0.5);
+        cfg.freeze_adaptation_when_saturated = draw.chance(0.5);
+        cfg.schedule_gains_with_fault_aware = draw.chance(0.5);
         ftc::Controller<S, AF> ctl(cfg), twin(cfg);
         const ftc::VehicleState<S> s0 = draw.near_hover();
         ctl.reset(s0);
@@ -352,9 +358,18 @@ TYPED_TEST(RuntimeProperty, RandomInputsKeepTheContract) {
             (void)tst;
             continue;
           }
-          const ftc::Status st = counted_step(ctl, s, ref, speed, out);
-          const ftc::Status tst = twin.step(s, ref, speed, tout);
-          (void)tst;
+          // One period in ten without rotor speed measurements (the other step() overload).
+          const bool no_speeds = draw.chance(0.1);
+          ftc::Status st;
+          if (no_speeds) {
+            g_counting = true;
+            st = ctl.step(s, ref, out);
+            g_counting = false;
+            (void)twin.step(s, ref, tout);
+          } else {
+            st = counted_step(ctl, s, ref, speed, out);
+            (void)twin.step(s, ref, speed, tout);
+          }
           check_command<S, AF>(out, lim, where, v);
           check_internal(ctl, where, v);
           if (!st.ok()) v.add(where + ": finite input gave error status " + std::to_string(st.bits()));
