@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "sim/campaign.h"
 #include "sim/run.h"
 #include "sim/scenario.h"
 
@@ -38,6 +39,29 @@ BENCHMARK_CAPTURE(BM_Scenario, case3_ftc_mrac, "case3.yaml", ftc::sim::Controlle
 BENCHMARK_CAPTURE(BM_Scenario, case1_ftc_mrac_nolog, "case1.yaml",
                   ftc::sim::ControllerKind::kFtcMrac, false)
     ->Unit(benchmark::kMillisecond);
+
+// A 1,000-run random fault campaign (sim/campaign.h, default draws: 1-2 failed rotors, LAE in
+// [0.2, 1], onset in [2, 10] s, half steps, half ramps of 0.5-3 s) of case 1 (hexa, FTC, runtime
+// FDD, 20 s at 1 kHz), on 1 and 2 threads: wall time per campaign. One campaign per iteration.
+void BM_Campaign(benchmark::State& state) {
+  ftc::sim::Scenario s = ftc::sim::LoadScenario(std::string(FTC_SOURCE_DIR) + "/sim/scenarios/case1.yaml");
+  s.controller = ftc::sim::ControllerKind::kFtc;
+  ftc::sim::CampaignSpec spec;
+  spec.runs = 1000;
+  ftc::sim::CampaignSummary sum;
+  for (auto _ : state) {
+    const ftc::sim::CampaignResult r = ftc::sim::RunCampaign(s, spec, static_cast<int>(state.range(0)));
+    sum = r.summary;
+    benchmark::DoNotOptimize(sum.worst_rms_m);
+  }
+  state.counters["survival"] = sum.survival_rate;
+  state.counters["recovered"] = sum.recovered_rate;
+  state.counters["runs_per_s"] =
+      benchmark::Counter(static_cast<double>(spec.runs) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Campaign)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()
+    ->Unit(benchmark::kSecond);
 
 }  // namespace
 
