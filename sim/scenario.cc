@@ -220,6 +220,9 @@ Scenario ParseScenario(const io::Node& root) {
   s.duration_s = dur.AsPositiveDouble();
   if (s.duration_s < s.step_s) dur.Fail("shorter than one step");
   if (s.duration_s / s.step_s > 1e8) dur.Fail("more than 1e8 steps");
+  if (s.control_period_s > s.duration_s) {
+    root["control_period_s"].Fail("longer than the run (duration_s): the controller would never run");
+  }
   if (auto p = root.Optional("motor_dynamics")) s.motor_dynamics = p->AsBool();
   if (auto p = root.Optional("motor_tau_up_s")) s.motor_tau_up_s = p->AsPositiveDouble();
   if (auto p = root.Optional("motor_tau_down_s")) s.motor_tau_down_s = p->AsPositiveDouble();
@@ -245,9 +248,12 @@ Scenario ParseScenario(const io::Node& root) {
     s.reference.At(0.0, r0);
     for (int k = 0; k < 3; ++k) s.initial_position[k] = r0[k];
     s.initial_yaw = s.reference.yaw;
-    if (auto q = p->Optional("position")) ReadVec3(*q, s.initial_position);
+    if (auto q = p->Optional("position")) {
+      ReadVec3(*q, s.initial_position);
+      if (!(s.initial_position[2] > 0.0)) q->Fail("the initial altitude must be above the ground");
+    }
     if (auto q = p->Optional("yaw")) s.initial_yaw = q->AsDouble();
-    if (s.initial_position[2] <= 0.0) p->Fail("the initial altitude must be above the ground");
+    if (!(s.initial_position[2] > 0.0)) p->Fail("the initial altitude must be above the ground");
   }
   if (auto fl = root.Optional("faults")) {
     if (!fl->IsNull()) {

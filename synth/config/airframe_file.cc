@@ -168,7 +168,8 @@ std::string AirframePath(const io::Node& node) {
   if (rel.empty()) node.Fail("empty airframe file name");
   const std::filesystem::path base = std::filesystem::path(node.file()).parent_path();
   const std::filesystem::path path =
-      std::filesystem::path(rel).is_absolute() ? std::filesystem::path(rel) : base / rel;
+      (std::filesystem::path(rel).is_absolute() ? std::filesystem::path(rel) : base / rel)
+          .lexically_normal();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) node.Fail("airframe file not found: " + path.string());
   if (!std::filesystem::is_regular_file(path, ec)) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <unordered_set>
 
 #include "synth/io/input_error.h"
 
@@ -20,8 +21,15 @@ int LineOf(const YAML::Node& n, int fallback) {
   return m.line >= 0 ? m.line + 1 : fallback;
 }
 
-// Rejects duplicate keys anywhere in the document (yaml-cpp keeps one silently).
-void CheckDuplicateKeys(const YAML::Node& n, const std::string& file) {
+// Rejects duplicate keys anywhere in the document (yaml-cpp keeps one silently). A collection
+// reached again through an alias (*a) is the same node: it is checked once, identified by its
+// position in the text (distinct collections start at distinct positions), so that a chain of
+// aliases ("billion laughs": each level lists the previous one ten times) costs time linear in
+// the text, not in its expansion.
+void CheckDuplicateKeys(const YAML::Node& n, const std::string& file,
+                        std::unordered_set<int>& visited) {
+  if (!n.IsMap() && !n.IsSequence()) return;
+  if (!visited.insert(n.Mark().pos).second) return;
   if (n.IsMap()) {
     std::set<std::string> seen;
     for (const auto& kv : n) {
@@ -29,10 +37,10 @@ void CheckDuplicateKeys(const YAML::Node& n, const std::string& file) {
       if (!seen.insert(key).second) {
         throw InputError(file, LineOf(kv.first, 0), key, "", "duplicate key");
       }
-      CheckDuplicateKeys(kv.second, file);
+      CheckDuplicateKeys(kv.second, file, visited);
     }
-  } else if (n.IsSequence()) {
-    for (const auto& e : n) CheckDuplicateKeys(e, file);
+  } else {
+    for (const auto& e : n) CheckDuplicateKeys(e, file, visited);
   }
 }
 
@@ -112,7 +120,8 @@ Node Node::LoadString(const std::string& text, const std::string& name) {
   if (!root.IsDefined() || root.IsNull()) {
     throw InputError(name, 1, "<document>", "", "empty document (expected a mapping of keys)");
   }
-  CheckDuplicateKeys(root, name);
+  std::unordered_set<int> visited;
+  CheckDuplicateKeys(root, name, visited);
   return Node(root, std::make_shared<const std::string>(name), "", LineOf(root, 1));
 }
 

@@ -122,6 +122,26 @@ TEST(YamlNode, DirectoryIsNotAFile) {
   EXPECT_EQ(e.reason(), "is a directory, not a file");
 }
 
+TEST(YamlNode, AliasChainsAreCheckedOnce) {
+  // Seven levels, each listing the previous one ten times: 10^7 leaves when expanded. The
+  // duplicate-key check visits each collection once (it would take seconds otherwise), and
+  // still finds a duplicate key behind an alias.
+  std::string text = "l0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int i = 1; i <= 7; ++i) {
+    const std::string level = std::to_string(i);
+    text.append("l").append(level).append(": &a").append(level).append(" [");
+    for (int k = 0; k < 10; ++k) {
+      text += k ? ", *a" : "*a";
+      text += std::to_string(i - 1);
+    }
+    text += "]\n";
+  }
+  const Node root = Node::LoadString(text, "a.yaml");
+  EXPECT_EQ(root["l7"].size(), 10u);
+  const InputError e = ErrorOf([] { Node::LoadString("m: &m {a: 1, a: 2}\nn: [*m, *m]\n", "d.yaml"); });
+  EXPECT_EQ(e.reason(), "duplicate key");
+}
+
 TEST(YamlNode, MissingFileIsAnError) {
   const InputError e = ErrorOf([] { Node::LoadFile("/nonexistent/ftc.yaml"); });
   EXPECT_EQ(e.file(), "/nonexistent/ftc.yaml");

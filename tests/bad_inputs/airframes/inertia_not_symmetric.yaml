@@ -1,0 +1,16 @@
+# expect: line=5 key=airframe.inertia text="symmetric"
+# inertia not symmetric
+airframe:
+  mass: 0.716
+  inertia: [[0.007, 0.001, 0], [0, 0.007, 0], [0, 0, 0.012]]
+  rotor:
+    thrust_coefficient: 8.54858e-06
+    moment_constant: 0.016
+    speed_max: 838
+    time_constant: 0.0125
+  rotors:
+    - {angle_deg: 45, arm_length: 0.17, spin: ccw}
+    - {angle_deg: 135, arm_length: 0.17, spin: cw}
+    - {angle_deg: -135, arm_length: 0.17, spin: ccw}
+    - {angle_deg: -45, arm_length: 0.17, spin: cw}
+  moment_limits: [1.0, 1.0, 0.1]

@@ -1,0 +1,17 @@
+# expect: line=10 key=airframe.rotor.thrust_max text="exceeds k_T w_max^2"
+# a thrust limit the rotor cannot reach at its speed limit
+airframe:
+  mass: 0.716
+  inertia: [0.007, 0.007, 0.012]
+  rotor:
+    thrust_coefficient: 8.54858e-06
+    moment_constant: 0.016
+    speed_max: 838
+    thrust_max: 20
+    time_constant: 0.0125
+  rotors:
+    - {angle_deg: 45, arm_length: 0.17, spin: ccw}
+    - {angle_deg: 135, arm_length: 0.17, spin: cw}
+    - {angle_deg: -135, arm_length: 0.17, spin: ccw}
+    - {angle_deg: -45, arm_length: 0.17, spin: cw}
+  moment_limits: [1.0, 1.0, 0.1]

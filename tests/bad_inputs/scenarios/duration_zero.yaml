@@ -1,0 +1,8 @@
+# expect: line=5 key=duration_s text="must be positive"
+# a run of zero length
+name: bad_input
+airframe: hexa
+duration_s: 0
+reference: {type: hover, position: [0, 0, 1]}
+faults:
+  - {rotor: 1, lae: 0.5, onset_s: 2}
