@@ -1,7 +1,7 @@
 # sim/ tests: the plant against independent calculations, scenario loading, the ftcsim CLI and
 # the closed-loop verification of the paper's cases (all fast: well under 60 s together).
 ftc_add_test(sim_test SOURCES plant_test.cc scenario_test.cc verification_test.cc cli_test.cc
-             yaw_test.cc beyond_test.cc campaign_test.cc
+             yaw_test.cc beyond_test.cc campaign_test.cc gamma2_study_test.cc
              LIBS ftc::sim)
 target_compile_definitions(sim_test PRIVATE FTCSIM_EXE="$<TARGET_FILE:ftcsim>")
 add_dependencies(sim_test ftcsim)
