@@ -8,6 +8,8 @@ project(ftcsynth VERSION 0.1.0 LANGUAGES C CXX)
 option(FTC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FTC_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(FTC_BENCH_SLICOT "Link SLICOT into the benchmarks for side-by-side figures" ON)
+option(FTC_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(FTC_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; implies ASan + UBSan)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -20,6 +22,24 @@ find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+
+# FTC_SANITIZE: every target (libraries, tools, tests) with ASan + UBSan; any finding aborts
+# the program (-fno-sanitize-recover=all), so a ctest run is clean only if no report occurred.
+# Used by build-asan in the README's test command.
+if(FTC_SANITIZE OR FTC_FUZZ)
+  set(FTC_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+                          -fno-omit-frame-pointer)
+  add_compile_options(${FTC_SANITIZER_FLAGS} -O1 -g)
+  add_link_options(${FTC_SANITIZER_FLAGS})
+endif()
+# FTC_FUZZ: the libFuzzer targets of tests/fuzz (README.md there); needs clang. Every target
+# gets libFuzzer's coverage instrumentation; the fuzz_* programs link libFuzzer itself.
+if(FTC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FTC_FUZZ=ON needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Warnings for our own targets (not for dependencies).
 add_library(ftc_warnings INTERFACE)

@@ -193,7 +193,10 @@ airframe::Airframe ParseAirframe(const io::Node& node) {
 }
 
 airframe::Airframe LoadAirframeFile(const std::string& path) {
-  const io::Node root = io::Node::LoadFile(path);
+  return ParseAirframeFile(io::Node::LoadFile(path));
+}
+
+airframe::Airframe ParseAirframeFile(const io::Node& root) {
   if (!root.IsMap()) root.Fail("expected a mapping with the key 'airframe'");
   root.ExpectOnlyKeys({"airframe"});
   const io::Node a = root["airframe"];

@@ -49,6 +49,8 @@ airframe::Airframe ParseAirframe(const io::Node& node);
 
 // A standalone airframe file (top-level key `airframe`, a mapping).
 airframe::Airframe LoadAirframeFile(const std::string& path);
+// The same from the file's root node (e.g. io::Node::LoadString(text, name)).
+airframe::Airframe ParseAirframeFile(const io::Node& root);
 
 // The hover check of airframe_checks.h (FindHoverProblems), which needs gravity; reports the
 // first problem as an InputError at `node` (the `airframe:` value the airframe came from).

@@ -149,8 +149,10 @@ StateSpace Parallel(const StateSpace& a, const StateSpace& b) {
 StateSpace Append(const StateSpace& a, const StateSpace& b) {
   auto diag = [](const MatrixXd& X, const MatrixXd& Y) {
     MatrixXd Z = MatrixXd::Zero(X.rows() + Y.rows(), X.cols() + Y.cols());
-    Z.topLeftCorner(X.rows(), X.cols()) = X;
-    Z.bottomRightCorner(Y.rows(), Y.cols()) = Y;
+    // Empty blocks are skipped: a block of an empty matrix (null data) at a non-zero offset
+    // is null-pointer arithmetic in Eigen (UBSan), e.g. B = 0 x 1 for a static gain.
+    if (X.size() > 0) Z.topLeftCorner(X.rows(), X.cols()) = X;
+    if (Y.size() > 0) Z.bottomRightCorner(Y.rows(), Y.cols()) = Y;
     return Z;
   };
   return StateSpace::Make(diag(a.A, b.A), diag(a.B, b.B), diag(a.C, b.C), diag(a.D, b.D));
