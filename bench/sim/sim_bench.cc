@@ -56,6 +56,9 @@ void BM_Campaign(benchmark::State& state) {
   }
   state.counters["survival"] = sum.survival_rate;
   state.counters["recovered"] = sum.recovered_rate;
+  state.counters["median_rec_s"] = sum.median_recovery_s;
+  state.counters["p95_rec_s"] = sum.p95_recovery_s;
+  state.counters["worst_rms_m"] = sum.worst_rms_m;
   state.counters["runs_per_s"] =
       benchmark::Counter(static_cast<double>(spec.runs) * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate);
