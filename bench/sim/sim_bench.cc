@@ -51,8 +51,8 @@ void BM_Campaign(benchmark::State& state) {
   ftc::sim::CampaignSummary sum;
   for (auto _ : state) {
     const ftc::sim::CampaignResult r = ftc::sim::RunCampaign(s, spec, static_cast<int>(state.range(0)));
-    sum = r.summary;
-    benchmark::DoNotOptimize(sum.worst_rms_m);
+    sum = r.summary;  // used by the counters (no DoNotOptimize on a double lvalue: with GCC and
+                      // benchmark 1.7 its "+m,r" constraint garbled the value)
   }
   state.counters["survival"] = sum.survival_rate;
   state.counters["recovered"] = sum.recovered_rate;
