@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -49,7 +50,9 @@ SplitMix64 RunGenerator(std::uint64_t seed, int run) {
 }
 
 [[noreturn]] void Bad(const std::string& field, double value, const std::string& why) {
-  throw std::invalid_argument("campaign: " + field + " = " + std::to_string(value) + ": " + why);
+  char v[32];
+  std::snprintf(v, sizeof v, "%g", value);
+  throw std::invalid_argument("campaign: " + field + " = " + v + ": " + why);
 }
 
 double Median(const std::vector<double>& sorted) {
@@ -81,9 +84,11 @@ void ValidateCampaign(const CampaignSpec& s, int num_rotors, double duration_s) 
   if (!(s.lae_max >= s.lae_min)) Bad("lae_max", s.lae_max, "below lae_min");
   if (!(s.onset_min_s >= 0.0)) Bad("onset_min_s", s.onset_min_s, "must be >= 0");
   if (!(s.onset_max_s >= s.onset_min_s)) Bad("onset_max_s", s.onset_max_s, "below onset_min_s");
-  if (!(s.onset_max_s < duration_s))
-    Bad("onset_max_s", s.onset_max_s,
-        "not before the end of the run (duration " + std::to_string(duration_s) + " s)");
+  if (!(s.onset_max_s < duration_s)) {
+    char d[32];
+    std::snprintf(d, sizeof d, "%g", duration_s);
+    Bad("onset_max_s", s.onset_max_s, std::string("not before the end of the run (duration ") + d + " s)");
+  }
   if (!(s.ramp_probability >= 0.0 && s.ramp_probability <= 1.0))
     Bad("ramp_probability", s.ramp_probability, "must be in [0, 1]");
   if (!(s.ramp_min_s >= 0.0)) Bad("ramp_min_s", s.ramp_min_s, "must be >= 0");
