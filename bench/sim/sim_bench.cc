@@ -64,6 +64,7 @@ void BM_Campaign(benchmark::State& state) {
                          benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Campaign)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()
+    ->MeasureProcessCPUTime()  // CPU column: all threads
     ->Unit(benchmark::kSecond);
 
 }  // namespace
