@@ -42,7 +42,8 @@ BENCHMARK_CAPTURE(BM_Scenario, case1_ftc_mrac_nolog, "case1.yaml",
 
 // A 1,000-run random fault campaign (sim/campaign.h, default draws: 1-2 failed rotors, LAE in
 // [0.2, 1], onset in [2, 10] s, half steps, half ramps of 0.5-3 s) of case 1 (hexa, FTC, runtime
-// FDD, 20 s at 1 kHz), on 1 and 2 threads: wall time per campaign. One campaign per iteration.
+// FDD, 20 s at 1 kHz), on 1 and 2 threads: wall time per campaign (Time) and the CPU time of all
+// threads (CPU). One campaign per iteration.
 void BM_Campaign(benchmark::State& state) {
   ftc::sim::Scenario s = ftc::sim::LoadScenario(std::string(FTC_SOURCE_DIR) + "/sim/scenarios/case1.yaml");
   s.controller = ftc::sim::ControllerKind::kFtc;
