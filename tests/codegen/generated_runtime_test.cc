@@ -60,13 +60,13 @@ void CheckOneStep(const std::string& airframe_file) {
   desk << kx, ky, kz, kp;
   for (int i = 0; i < 16; ++i) EXPECT_NEAR(rt[i], desk(i), kSameFormulaTol * (1 + std::abs(desk(i)))) << i;
   // Virtual input of this step: eqs. 13-17 with zero integrators (just reset at the origin),
-  // psi = 0.01 rotates the outer-loop command (eq. 16), v = Upsilon_0 v_bar (eq. 7).
+  // psi = 0.01 rotates the outer loop's position and velocity into the yaw frame (eq. 16 on the
+  // signals: the erratum in runtime/include/ftc/ftc_law.h), v = Upsilon_0 v_bar (eq. 7).
   const double g = AF::kGravity;
-  const double uxi = -kx(0) * s.pos[0] - kx(1) * s.vel[0];
-  const double uyi = -ky(0) * s.pos[1] - ky(1) * s.vel[1];
   const double psi = s.euler[2];
-  const double uxb = std::cos(psi) * uxi + std::sin(psi) * uyi;
-  const double uyb = -std::sin(psi) * uxi + std::cos(psi) * uyi;
+  const double c = std::cos(psi), sn = std::sin(psi);
+  const double uxb = -kx(0) * (c * s.pos[0] + sn * s.pos[1]) - kx(1) * (c * s.vel[0] + sn * s.vel[1]);
+  const double uyb = -ky(0) * (-sn * s.pos[0] + c * s.pos[1]) - ky(1) * (-sn * s.vel[0] + c * s.vel[1]);
   Eigen::Vector4d vbar(g - kz(0) * s.pos[2] - kz(1) * s.vel[2],
                        uyb - ky(2) * s.euler[0] - ky(3) * s.rates[0],
                        uxb - kx(2) * s.euler[1] - kx(3) * s.rates[1],
