@@ -100,7 +100,11 @@ struct Scenario {
 };
 
 /// Throws io::InputError for an unreadable file, bad YAML or any bad value (unknown keys, an
-/// airframe not in the registry, a rotor index outside 1..n, LAE outside [0, 1], ...).
+/// airframe not in the registry, a rotor index outside 1..n, LAE outside [0, 1], a fault or
+/// gust starting at or after duration_s, a control period longer than the run, a hold time not
+/// shorter than the run, a hover point, circle or initial position at or below the ground, a
+/// name with characters other than letters, digits, '_', '-', '.' or starting with '.': it
+/// names the output files, ...).
 Scenario LoadScenario(const std::string& path);
 Scenario LoadScenarioString(const std::string& text, const std::string& name);
 Scenario ParseScenario(const io::Node& root);

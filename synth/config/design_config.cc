@@ -1,16 +1,20 @@
 #include "synth/config/design_config.h"
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
 
 #include "synth/config/airframe_file.h"
+#include "synth/config/gains_file.h"
 #include "synth/io/input_error.h"
 #include "synth/lti/pole_placement.h"
 
 namespace ftc::config {
 namespace {
 
+// A design fault level must stay below 1: the loop's input is scaled by 1 - gamma, so gamma = 1
+// (total loss of the loop's control effectiveness) leaves no control authority to design for.
 std::vector<double> GammaList(const io::Node& n, bool allow_one) {
   std::vector<double> g;
   if (n.IsMap()) {
@@ -24,10 +28,7 @@ std::vector<double> GammaList(const io::Node& n, bool allow_one) {
     const std::string range = std::string("gamma must be in [0, ") + (allow_one ? "1]" : "1)");
     if (!(from >= 0.0) || !(allow_one ? from <= 1.0 : from < 1.0)) from_node.Fail(range);
     if (count > 1 && !(to >= 0.0 && (allow_one ? to <= 1.0 : to < 1.0))) {
-      to_node.Fail(range + (!allow_one && to >= 1.0 ? ": gamma = 1 is a total loss of the "
-                                                      "loop's control effectiveness, no gain "
-                                                      "can act on it"
-                                                    : ""));
+      to_node.Fail(range);
     }
     if (count > 1 && !(to > from)) to_node.Fail("'to' must be greater than 'from'");
     for (long k = 0; k < count; ++k) {
@@ -46,10 +47,7 @@ std::vector<double> GammaList(const io::Node& n, bool allow_one) {
     const io::Node e = n.At(i);
     const double v = e.AsDouble();
     if (!(v >= 0.0) || !(allow_one ? v <= 1.0 : v < 1.0)) {
-      e.Fail(std::string("gamma must be in [0, ") + (allow_one ? "1]" : "1)") +
-             (!allow_one && v >= 1.0 ? ": gamma = 1 is a total loss of the loop's control "
-                                       "effectiveness, no gain can act on it"
-                                     : ""));
+      e.Fail(std::string("gamma must be in [0, ") + (allow_one ? "1]" : "1)"));
     }
     if (!g.empty() && !(v > g.back())) e.Fail("gammas must be strictly increasing");
     g.push_back(v);
@@ -91,7 +89,12 @@ FixedCoefficient ParseFixed(const io::Node& f, const LoopConfig& loop, double gr
     if (static_cast<int>(v.size()) != n) {
       g->Fail("expected " + std::to_string(n) + " gains (" + loop.name + ": [Ks..., Ki])");
     }
-    for (int i = 0; i < n; ++i) fc.entries[i] = v[static_cast<std::size_t>(i)];
+    for (int i = 0; i < n; ++i) {
+      if (!(std::fabs(v[static_cast<std::size_t>(i)]) <= kMaxGainMagnitude)) {
+        g->At(static_cast<std::size_t>(i)).Fail("a gain must be at most 1e6 in magnitude");
+      }
+      fc.entries[i] = v[static_cast<std::size_t>(i)];
+    }
     fc.source = "gains";
   } else if (const auto e = f.Optional("entries")) {
     for (const std::string& key : e->Keys()) {
@@ -101,6 +104,9 @@ FixedCoefficient ParseFixed(const io::Node& f, const LoopConfig& loop, double gr
       }
       if (index < 0) (*e)[key].Fail("unknown gain name for loop " + loop.name);
       fc.entries[index] = (*e)[key].AsDouble();
+      if (!(std::fabs(fc.entries[index]) <= kMaxGainMagnitude)) {
+        (*e)[key].Fail("a gain must be at most 1e6 in magnitude");
+      }
     }
     fc.source = "entries";
   } else {
@@ -114,6 +120,9 @@ FixedCoefficient ParseFixed(const io::Node& f, const LoopConfig& loop, double gr
       poles[i] = Pole(poles_node.At(static_cast<std::size_t>(i)));
       if (!(poles[i].real() < 0.0)) {
         poles_node.At(static_cast<std::size_t>(i)).Fail("nominal poles must be stable");
+      }
+      if (!(std::abs(poles[i]) >= 1e-6 && std::abs(poles[i]) <= 1e4)) {
+        poles_node.At(static_cast<std::size_t>(i)).Fail("|pole| must be in [1e-06, 1e4] rad/s");
       }
     }
     Eigen::RowVectorXd k;
@@ -141,15 +150,7 @@ Eigen::RowVectorXd NominalGainsFromPoles(multicopter::LoopKind kind, double grav
 }
 
 DesignConfig LoadDesignConfig(const std::string& path) {
-  return ParseDesignConfig(io::Node::LoadFile(path));
-}
-
-DesignConfig LoadDesignConfigString(const std::string& text, const std::string& name) {
-  return ParseDesignConfig(io::Node::LoadString(text, name));
-}
-
-DesignConfig ParseDesignConfig(const io::Node& root) {
-  const std::string& path = root.file();
+  const io::Node root = io::Node::LoadFile(path);
   root.ExpectOnlyKeys({"name", "description", "requirements", "gravity", "command_filter_tau",
                        "design_gammas", "table_gammas", "loops", "airframe", "synthesis",
                        "output"});
@@ -166,8 +167,16 @@ DesignConfig ParseDesignConfig(const io::Node& root) {
     req.Fail("requirements file is not a regular file");
   }
   c.requirements = LoadRequirements(c.requirements_path);
-  if (const auto g = root.Optional("gravity")) c.gravity = g->AsPositiveDouble();
-  if (const auto t = root.Optional("command_filter_tau")) c.command_filter_tau = t->AsNonNegativeDouble();
+  if (const auto g = root.Optional("gravity")) {
+    c.gravity = g->AsPositiveDouble();
+    // The loop models use g as a gain (eq. 9: xddot = g theta); no planet has 100 m/s^2.
+    if (c.gravity > 100.0) g->Fail("gravity must be at most 100 m/s^2");
+  }
+  if (const auto t = root.Optional("command_filter_tau")) {
+    c.command_filter_tau = t->AsNonNegativeDouble();
+    // Section 3.4 uses 0.01 s; a filter slower than 1 s is no actuator model.
+    if (c.command_filter_tau > 1.0) t->Fail("command_filter_tau must be at most 1 s");
+  }
   c.design_gammas = GammaList(root["design_gammas"], false);
   c.table_gammas = {0.0, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1.0};
   if (const auto t = root.Optional("table_gammas")) c.table_gammas = GammaList(*t, true);
@@ -196,7 +205,12 @@ DesignConfig ParseDesignConfig(const io::Node& root) {
       const io::Node n = (*o)[key];
       const std::string rel = n.AsString();
       if (rel.empty()) n.Fail("empty path");
-      return (base / rel).lexically_normal().string();
+      const std::filesystem::path p = (base / rel).lexically_normal();
+      std::error_code ec;
+      if (std::filesystem::is_directory(p, ec) || !p.has_filename()) {
+        n.Fail("names a folder, not a file");
+      }
+      return p.string();
     };
     if (o->Has("header")) c.header_path = resolve("header");
     if (o->Has("report")) c.report_path = resolve("report");
@@ -251,6 +265,11 @@ DesignConfig ParseDesignConfig(const io::Node& root) {
         const std::vector<double> v = row.AsVector();
         if (v.size() != loop.gain_names.size()) {
           row.Fail("expected " + std::to_string(loop.gain_names.size()) + " values");
+        }
+        for (std::size_t j = 0; j < v.size(); ++j) {
+          if (!(std::fabs(v[j]) <= kMaxGainMagnitude)) {
+            row.At(j).Fail("a start value must be at most 1e6 in magnitude");
+          }
         }
         loop.initial.push_back(
             Eigen::Map<const Eigen::RowVectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));

@@ -28,6 +28,13 @@
 //
 // nominal_poles fixes K_0 to the gains that place the poles of the integral-augmented loop
 // plant (the paper, section 3.1). Every problem is an io::InputError with file, line and key.
+// Ranges: gravity in (0, 100] m/s^2; command_filter_tau in [0, 1] s; design gammas in [0, 1)
+// (gamma = 1 is a total loss of the loop's effectiveness), table gammas in [0, 1]; fixed gains
+// and start values |K| <= kMaxGainMagnitude (gains_file.h); nominal poles stable with |p| in
+// [1e-6, 1e4] rad/s. The requirements and airframe files are checked by their own readers and
+// their errors name those files. With output.header: name must be a C++ identifier, an
+// airframe is needed and its inertia must be diagonal (the runtime's kInertia[3]); output
+// paths must not name a folder, and report must not be the header's path.
 
 #include <Eigen/Dense>
 #include <cstdint>
@@ -37,7 +44,6 @@
 
 #include "synth/airframe/airframe.h"
 #include "synth/config/requirements_file.h"
-#include "synth/io/yaml_node.h"
 #include "synth/multicopter/loop_model.h"
 
 namespace ftc::config {
@@ -78,10 +84,6 @@ struct DesignConfig {
 };
 
 DesignConfig LoadDesignConfig(const std::string& path);
-// The same from text: `name` stands for the file name in messages and is the base that the
-// referenced files (requirements, airframe, output) are resolved against.
-DesignConfig LoadDesignConfigString(const std::string& text, const std::string& name);
-DesignConfig ParseDesignConfig(const io::Node& root);
 
 // The gains [K_1 ... K_n, K_i] (paper convention) whose closed loop of the augmented plant of
 // `kind` has the given poles (pole placement, synth/lti/pole_placement.h).

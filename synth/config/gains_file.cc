@@ -1,5 +1,7 @@
 #include "synth/config/gains_file.h"
 
+#include <cmath>
+
 #include "synth/multicopter/loop_model.h"
 
 namespace ftc::config {
@@ -31,6 +33,11 @@ control::GainSchedule ParseGains(const io::Node& root) {
       const std::vector<double> v = row.AsVector();
       if (static_cast<Eigen::Index>(v.size()) != n) {
         row.Fail("expected " + std::to_string(n) + " gains per row for " + name);
+      }
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        if (!(std::fabs(v[i]) <= kMaxGainMagnitude)) {
+          row.At(i).Fail("a gain of the normalised loops must be at most 1e6 in magnitude");
+        }
       }
       gains.coefficients.push_back(Eigen::Map<const Eigen::RowVectorXd>(v.data(), n));
     }

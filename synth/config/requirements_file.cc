@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <set>
 #include <stdexcept>
@@ -93,6 +94,31 @@ void CheckSignals(const io::Node& item, const char* key, const std::vector<std::
   }
 }
 
+// Magnitude limits of the numbers of a requirement (requirements_file.h): beyond them the
+// weights' state-space realisations and the exact H-infinity norm lose all precision in double
+// arithmetic, and no multicopter loop asks for them.
+constexpr double kMaxFrequency = 1e6;                  // rad/s
+constexpr double kMinGain = 1e-10, kMaxGain = 1e10;    // profile gains and weight gains
+constexpr double kMinRoot = 1e-6, kMaxRoot = 1e6;      // |weight zero or pole|, rad/s
+constexpr double kMinTime = 1e-3, kMaxTime = 1e4;      // response time, s
+constexpr double kMinRatio = 1e-12;                    // dc_error, peak_error
+constexpr double kMaxRatio = 1e6;                      // peak_error
+
+std::string Num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+// A number in [lo, hi], else an error at `n` naming the range.
+double InRange(const io::Node& n, double lo, double hi, const char* unit) {
+  const double v = n.AsDouble();
+  if (!(v >= lo && v <= hi)) {
+    n.Fail("must be in [" + Num(lo) + ", " + Num(hi) + "]" + (*unit ? std::string(" ") + unit : ""));
+  }
+  return v;
+}
+
 std::complex<double> Root(const io::Node& n) {
   if (n.IsScalar()) return {n.AsDouble(), 0.0};
   if (n.IsSequence() && n.size() == 2) return {n.At(0).AsDouble(), n.At(1).AsDouble()};
@@ -103,11 +129,13 @@ goals::FrequencyBand Band(const io::Node& n) {
   if (!n.IsSequence() || n.size() != 2) n.Fail("expected [low, high] in rad/s");
   goals::FrequencyBand b;
   b.low = n.At(0).AsNonNegativeDouble();
+  if (b.low > kMaxFrequency) n.At(0).Fail("must be at most " + Num(kMaxFrequency) + " rad/s");
   const io::Node hi = n.At(1);
   if (hi.IsScalar() && (hi.AsString() == "inf" || hi.AsString() == ".inf")) {
     b.high = INFINITY;
   } else {
     b.high = hi.AsPositiveDouble();
+    if (b.high > kMaxFrequency) hi.Fail("must be at most " + Num(kMaxFrequency) + " rad/s (or inf)");
   }
   if (!(b.high > b.low)) n.Fail("focus band needs low < high");
   return b;
@@ -140,7 +168,9 @@ void ReadGainWeight(const io::Node& item, Requirement& r) {
     }
     for (std::size_t i = 0; i < r.profile.gains.size(); ++i) {
       if (!(r.profile.gains[i] > 0.0)) p["gains"].At(i).Fail("gains must be positive");
+      InRange(p["gains"].At(i), kMinGain, kMaxGain, "");
       if (r.profile.frequencies[i] < 0.0) fn.At(i).Fail("frequencies must not be negative");
+      InRange(fn.At(i), 0.0, kMaxFrequency, "rad/s");
       if (i > 0 && !(r.profile.frequencies[i] > r.profile.frequencies[i - 1])) {
         fn.At(i).Fail("frequencies must be strictly increasing");
       }
@@ -163,11 +193,15 @@ void ReadGainWeight(const io::Node& item, Requirement& r) {
             list->At(i).Fail(std::string("weight ") + key +
                              " must be in the open left half plane (stable, minimum phase)");
           }
+          if (!(std::abs(z) >= kMinRoot && std::abs(z) <= kMaxRoot)) {
+            list->At(i).Fail("|root| must be in [" + Num(kMinRoot) + ", " + Num(kMaxRoot) + "] rad/s");
+          }
           roots.push_back(z);
         }
       }
     }
     zpk.gain = w["gain"].AsPositiveDouble();
+    InRange(w["gain"], kMinGain, kMaxGain, "");
     r.weight = AtNode(w, [&] { return goals::ZpkToStateSpace(zpk); });
   }
 }
@@ -228,11 +262,16 @@ Requirement ParseOne(const io::Node& item) {
       r.from = SignalList(item["from"]);
       r.to = SignalList(item["to"]);
       r.response_time = item["response_time"].AsPositiveDouble();
+      InRange(item["response_time"], kMinTime, kMaxTime, "s");
       const io::Node dc = item["dc_error"];
       r.dc_error = dc.AsPositiveDouble();
+      if (r.dc_error < kMinRatio) dc.Fail("must be at least " + Num(kMinRatio));
       if (!(r.dc_error < 1.0)) dc.Fail("dc_error is a ratio and must be below 1");
       r.peak_error = 1.0;
-      if (const auto p = item.Optional("peak_error")) r.peak_error = p->AsPositiveDouble();
+      if (const auto p = item.Optional("peak_error")) {
+        r.peak_error = p->AsPositiveDouble();
+        InRange(*p, kMinRatio, kMaxRatio, "");
+      }
       CheckSignals(item, "from", r.from, kinds);
       CheckSignals(item, "to", r.to, kinds);
       if (r.from.size() != r.to.size()) item["to"].Fail("tracking needs as many outputs as references");
@@ -245,6 +284,7 @@ Requirement ParseOne(const io::Node& item) {
       CheckSignals(item, "to", r.to, kinds);
       const io::Node m = item["max_percent"];
       r.max_overshoot_percent = m.AsPositiveDouble();
+      if (r.max_overshoot_percent < 1e-6) m.Fail("must be at least 1e-06 %");
       if (!(r.max_overshoot_percent < 100.0)) m.Fail("max_percent must be below 100");
       break;
     }
@@ -253,14 +293,16 @@ Requirement ParseOne(const io::Node& item) {
         r.poles.min_damping = z->AsNonNegativeDouble();
         if (!(r.poles.min_damping < 1.0)) z->Fail("min_damping must be below 1");
       }
-      if (const auto d = item.Optional("min_decay")) r.poles.min_decay = d->AsNonNegativeDouble();
+      if (const auto d = item.Optional("min_decay")) {
+        r.poles.min_decay = d->AsNonNegativeDouble();
+        InRange(*d, 0.0, kMaxFrequency, "1/s");
+      }
       if (const auto w = item.Optional("max_frequency")) {
         r.poles.max_frequency = w->AsPositiveDouble();
+        InRange(*w, 0.0, kMaxFrequency, "rad/s");
         // |p| >= -Re p >= min_decay for every admissible pole: the region would be empty.
         if (!(r.poles.max_frequency > r.poles.min_decay)) {
-          char decay[32];
-          std::snprintf(decay, sizeof decay, "%g", r.poles.min_decay);
-          w->Fail(std::string("max_frequency must be greater than min_decay (") + decay +
+          w->Fail("max_frequency must be greater than min_decay (" + Num(r.poles.min_decay) +
                   " 1/s): no pole can meet both");
         }
       }

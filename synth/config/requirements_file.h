@@ -20,8 +20,15 @@
 //       #            weight: {zeros: [...], poles: [...], gain: k} (W given directly;
 //       #            a complex root is written [re, im])
 //
-// Signal lists (from, to, at) are a name or a list of names. Every problem is an
-// io::InputError naming the file, line, key and value.
+// Signal lists (from, to, at) are a name or a list of names, each a signal of every loop model
+// the requirement applies to (synth/multicopter/loop_model.h: from an input or the analysis
+// point, to an output or the analysis point, at the analysis point); loops are x_pitch,
+// y_roll, z, psi. Magnitude limits, beyond which the weights and norms lose all precision in
+// double arithmetic: frequencies (focus, profile, max_frequency, min_decay) <= 1e6 rad/s;
+// profile and weight gains in [1e-10, 1e10]; |weight zero or pole| in [1e-6, 1e6] rad/s;
+// response_time in [1e-3, 1e4] s; dc_error >= 1e-12; peak_error in [1e-12, 1e6]; poles need
+// max_frequency > min_decay. Every problem is an io::InputError naming the file, line, key
+// and value.
 
 #include <string>
 #include <vector>

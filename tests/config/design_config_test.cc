@@ -60,8 +60,7 @@ TEST(DesignConfig, NominalPolesGiveThePapersGains) {
 
 TEST(DesignConfig, BadInputs) {
   EXPECT_EQ(LoadError(std::string(kHead) + "design_gammas: [0, 1]\nloops:\n  - {name: z, degree: 1}\n"),
-            "c.yaml:3: design_gammas[1]: gamma must be in [0, 1): gamma = 1 is a total loss of "
-            "the loop's control effectiveness, no gain can act on it (value: '1')");
+            "c.yaml:3: design_gammas[1]: gamma must be in [0, 1) (value: '1')");
   EXPECT_EQ(LoadError(std::string(kHead) + "design_gammas: [0, -0.1]\nloops:\n  - {name: z, degree: 1}\n"),
             "c.yaml:3: design_gammas[1]: gamma must be in [0, 1) (value: '-0.1')");
   EXPECT_EQ(LoadError(std::string(kHead) + "design_gammas: [0, 0.5]\nloops:\n  - {name: w, degree: 1}\n"),
@@ -69,8 +68,7 @@ TEST(DesignConfig, BadInputs) {
   EXPECT_EQ(LoadError(std::string(kHead) + "design_gammas: [0, 0.5]\n"), "c.yaml:1: loops: missing key");
   EXPECT_EQ(LoadError(std::string(kHead) +
                       "design_gammas: {from: 0, to: 1.2, count: 5}\nloops:\n  - {name: z, degree: 1}\n"),
-            "c.yaml:3: design_gammas.to: gamma must be in [0, 1): gamma = 1 is a total loss of "
-            "the loop's control effectiveness, no gain can act on it (value: '1.2')");
+            "c.yaml:3: design_gammas.to: gamma must be in [0, 1) (value: '1.2')");
   EXPECT_EQ(LoadError(std::string(kHead) +
                       "design_gammas: [0]\nloops:\n  - name: z\n    degree: 1\n    fixed:\n"
                       "      - {power: 0, gains: [1, 2]}\n"),
