@@ -13,6 +13,7 @@
 #include "ftc/lve.h"
 #include "ftc/mapping.h"
 #include "ftc/matrix.h"
+#include "ftc/minmax.h"
 #include "ftc/mrac.h"
 #include "ftc/projection.h"
 #include "ftc/status.h"

@@ -168,4 +168,27 @@ TEST(CommandFilter, FirstOrderStepResponse) {
   }
 }
 
+// max_of/min_of (minmax.h, used by the clips) against std::fmax/std::fmin: the same value for
+// every pair of distinct numbers, infinities and NaN (a NaN argument is ignored); for equal
+// arguments both give an equal value.
+TEST(MinMax, AgreeWithFmaxFmin) {
+  const double nan = std::nan("");
+  const double v[] = {-INFINITY, -1e300, -2.5, -1e-310, -0.0, 0.0, 1e-310, 1.0, 3.0, INFINITY, nan};
+  for (double x : v)
+    for (double y : v) {
+      const double mx = ftc::max_of(x, y), mn = ftc::min_of(x, y);
+      const double fx = std::fmax(x, y), fn = std::fmin(x, y);
+      EXPECT_EQ(std::isnan(mx), std::isnan(fx)) << x << " " << y;
+      EXPECT_EQ(std::isnan(mn), std::isnan(fn)) << x << " " << y;
+      if (!std::isnan(fx)) {
+        EXPECT_EQ(mx, fx) << x << " " << y;  // == : +0 and -0 compare equal
+      }
+      if (!std::isnan(fn)) {
+        EXPECT_EQ(mn, fn) << x << " " << y;
+      }
+    }
+  EXPECT_EQ(ftc::max_of(2.0f, 1.0f), 2.0f);
+  EXPECT_EQ(ftc::min_of(2.0f, 1.0f), 1.0f);
+}
+
 }  // namespace

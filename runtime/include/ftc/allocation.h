@@ -19,6 +19,7 @@
 
 #include "ftc/cholesky.h"
 #include "ftc/matrix.h"
+#include "ftc/minmax.h"
 #include "ftc/status.h"
 
 namespace ftc {
@@ -137,7 +138,7 @@ bool clip_virtual(S (&v)[4], const S (&lo)[4], const S (&hi)[4], S (&deficit)[4]
   bool clipped = false;
   for (int j = 0; j < 4; ++j) {
     const S req = v[j];
-    v[j] = std::fmin(std::fmax(v[j], lo[j]), hi[j]);
+    v[j] = min_of(max_of(v[j], lo[j]), hi[j]);
     deficit[j] = req - v[j];
     clipped = clipped || (deficit[j] != S(0));
   }

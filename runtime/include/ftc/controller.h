@@ -41,6 +41,7 @@
 #include "ftc/gain_schedule.h"
 #include "ftc/lve.h"
 #include "ftc/mapping.h"
+#include "ftc/minmax.h"
 #include "ftc/mrac.h"
 #include "ftc/status.h"
 #include "ftc/tskf_lae.h"
@@ -247,7 +248,8 @@ class Controller {
     map_.to_physical(lo.vbar, v0);
     mrac_.augment(v0, v);
 
-    // 5. Limits and allocation (fmin/fmax would turn a NaN request into a limit: caught below).
+    // 5. Limits and allocation (the clip, like fmin/fmax, would turn a NaN request into a limit:
+    // caught below).
     const bool v_finite = all_finite(v) && std::isfinite(lo.uxb) && std::isfinite(lo.uyb);
     const bool vsat = clip_virtual(v, vlo_, vhi_, vdef);
     if (vsat) st.set(StatusBit::kVirtualSaturated);
@@ -258,8 +260,8 @@ class Controller {
     filter_.update(a.thrust);
     Cmd c;
     for (int i = 0; i < N; ++i) {
-      c.thrust[i] = std::fmin(std::fmax(filter_.output()[i], alloc_.thrust_min()), alloc_.thrust_max());
-      c.rotor_speed[i] = std::sqrt(std::fmax(c.thrust[i], S(0)) / kt_);
+      c.thrust[i] = min_of(max_of(filter_.output()[i], alloc_.thrust_min()), alloc_.thrust_max());
+      c.rotor_speed[i] = std::sqrt(max_of(c.thrust[i], S(0)) / kt_);
       c.lae[i] = lae_[i];
     }
     for (int j = 0; j < 4; ++j) {
