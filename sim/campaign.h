@@ -22,9 +22,10 @@
 //
 // Threads: runs are independent, so T std::threads take run indices from an atomic counter and
 // write only their own slot; the summary is computed afterwards in index order, so it is
-// identical for any T. (sim depends on the runtime and io only, so it does not use the tuner's
-// ParallelFor; a dozen lines of std::thread here keep that layering, and add what the tuner's
-// does not need: an exception in a run is rethrown in the caller.)
+// identical for any T. (sim does not depend on the tuner, so it does not use synth/tuner's
+// ParallelFor, and a thread loop has no place in io, the input library; a dozen lines of
+// std::thread here keep that layering, and add what the tuner's does not need: an exception in a
+// run is rethrown in the caller.)
 #include <cstdint>
 #include <vector>
 
