@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "generated/hexa.hpp"
@@ -221,6 +222,50 @@ TEST(Plant, MotorLagIsFirstOrder) {
   // the continuous first-order response.
   EXPECT_NEAR(p.state().w[0], w0 + 100.0 * (1.0 - std::exp(-0.025 / 0.0125)), 2e-5);
   EXPECT_NEAR(p.state().w[5], w0 - 100.0 * (1.0 - std::exp(-0.025 / 0.025)), 2e-6);
+}
+
+TEST(Plant, StepIsRk4OnTheDerivative) {
+  // Step() evaluates the trig of RK4 stages 2-4 by the addition theorem (plant.h); here RK4 is
+  // written out on Derivative(), which calls std::sin/std::cos at every stage. Same tumbling,
+  // accelerating trajectory as Rk4ConvergesAtFourthOrder, 1000 steps of 1 ms: the two may differ
+  // by rounding only (a wrong shift would be an O(h) error per step, 1e-3 and more here).
+  const AirframeParams af = AirframeParams::FromHeader<Hexa>();
+  const PlantOptions po;
+  Plant p(af, po);
+  p.SetHover({0, 0, 10}, 0.3);
+  const Plant ref_plant(af, po);
+  double cmd[kMaxRotors], lae[kMaxRotors] = {0.1, 0, 0.3, 0, 0, 0.2}, tgt[kMaxRotors];
+  for (int i = 0; i < af.n; ++i) cmd[i] = p.hover_speed() * (1.0 + 0.03 * i);
+  ref_plant.Targets(cmd, lae, tgt);
+  const double force[3] = {0.2, -0.1, 0};
+  const double h = 1e-3;
+  PlantState x = p.state();
+  auto axpy = [&](const PlantState& a, double c, const PlantState& d) {
+    PlantState y = a;
+    for (int k = 0; k < 3; ++k) {
+      y.pos[k] += c * d.pos[k];
+      y.vel[k] += c * d.vel[k];
+      y.euler[k] += c * d.euler[k];
+      y.rates[k] += c * d.rates[k];
+    }
+    for (int i = 0; i < af.n; ++i) y.w[i] += c * d.w[i];
+    return y;
+  };
+  double max_tilt = 0.0;
+  for (int step = 0; step < 1000; ++step) {
+    p.Step(cmd, lae, force, h);
+    PlantState k1, k2, k3, k4;
+    ref_plant.Derivative(x, tgt, force, k1);
+    ref_plant.Derivative(axpy(x, 0.5 * h, k1), tgt, force, k2);
+    ref_plant.Derivative(axpy(x, 0.5 * h, k2), tgt, force, k3);
+    ref_plant.Derivative(axpy(x, h, k3), tgt, force, k4);
+    x = axpy(axpy(axpy(axpy(x, h / 6.0, k1), h / 3.0, k2), h / 3.0, k3), h / 6.0, k4);
+    max_tilt = std::fmax(max_tilt, TiltAngle(x.euler));
+  }
+  std::printf("Step vs RK4 on Derivative after 1 s: max |difference| %.3g (tilt reached %.0f deg)\n",
+              MaxAbsDiff(p.state(), x, af.n), max_tilt * 180.0 / M_PI);
+  EXPECT_GT(max_tilt, 0.5) << "the trajectory must tumble for the test to mean something";
+  EXPECT_LT(MaxAbsDiff(p.state(), x, af.n), 1e-9);
 }
 
 }  // namespace
