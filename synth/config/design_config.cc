@@ -150,7 +150,15 @@ Eigen::RowVectorXd NominalGainsFromPoles(multicopter::LoopKind kind, double grav
 }
 
 DesignConfig LoadDesignConfig(const std::string& path) {
-  const io::Node root = io::Node::LoadFile(path);
+  return ParseDesignConfig(io::Node::LoadFile(path));
+}
+
+DesignConfig LoadDesignConfigString(const std::string& text, const std::string& name) {
+  return ParseDesignConfig(io::Node::LoadString(text, name));
+}
+
+DesignConfig ParseDesignConfig(const io::Node& root) {
+  const std::string& path = root.file();
   root.ExpectOnlyKeys({"name", "description", "requirements", "gravity", "command_filter_tau",
                        "design_gammas", "table_gammas", "loops", "airframe", "synthesis",
                        "output"});

@@ -44,6 +44,7 @@
 
 #include "synth/airframe/airframe.h"
 #include "synth/config/requirements_file.h"
+#include "synth/io/yaml_node.h"
 #include "synth/multicopter/loop_model.h"
 
 namespace ftc::config {
@@ -84,6 +85,10 @@ struct DesignConfig {
 };
 
 DesignConfig LoadDesignConfig(const std::string& path);
+// The same from text: `name` stands for the file name in messages and is the base that the
+// referenced files (requirements, airframe, output) are resolved against.
+DesignConfig LoadDesignConfigString(const std::string& text, const std::string& name);
+DesignConfig ParseDesignConfig(const io::Node& root);
 
 // The gains [K_1 ... K_n, K_i] (paper convention) whose closed loop of the augmented plant of
 // `kind` has the given poles (pole placement, synth/lti/pole_placement.h).
