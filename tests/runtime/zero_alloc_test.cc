@@ -13,6 +13,13 @@ std::atomic<long> g_news{0};
 std::atomic<bool> g_counting{false};
 }  // namespace
 
+// GCC 12 at -O1 (the FTC_SANITIZE build) warns -Wmismatched-new-delete on the frees below:
+// it pairs them with the operator new they replace, not with the malloc that this operator
+// new returns. A false positive: every pointer these deletes receive came from std::malloc.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 void* operator new(std::size_t n) {
   if (g_counting.load()) g_news.fetch_add(1);
   void* p = std::malloc(n == 0 ? 1 : n);
@@ -24,6 +31,9 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 namespace {
 using namespace ftc_test;
