@@ -185,7 +185,7 @@ TEST(OutputPathsUpFrontConfig, HeaderKeyIsAFolder) {
   const auto config = dir.Write("c.yaml", text);
   const auto r = RunCommand(kExe + " --config " + config.string());
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_NE(r.err.find("c.yaml:8: output.header: is a folder, not a file"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("c.yaml:8: output.header: names a folder, not a file"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("loop x_pitch"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "r"));
 }
