@@ -45,9 +45,11 @@ StateSpace CloseStacked(const StateSpace& S, const MatrixXd& M, const MatrixXd& 
   MatrixXd Yx(ny, S.nx());
   MatrixXd Ye(ny, N.cols());
   if (ny > 0) {
+    // Empty right-hand sides are skipped: Eigen's triangular solve binds a reference to the
+    // null data of an empty matrix (UBSan), e.g. C = ny x 0 for a static interconnection.
     const Eigen::PartialPivLU<MatrixXd> lu(I_DM);
-    Yx = lu.solve(S.C);                  // Yx = F C,   eq. (4)
-    Ye = lu.solve(S.D * N);              // Ye = F D N, eq. (4)
+    if (S.nx() > 0) Yx = lu.solve(S.C);        // Yx = F C,   eq. (4)
+    if (N.cols() > 0) Ye = lu.solve(S.D * N);  // Ye = F D N, eq. (4)
   }
   const MatrixXd Ux = M * Yx;            // eq. (5)
   const MatrixXd Ue = M * Ye + N;        // eq. (5)
