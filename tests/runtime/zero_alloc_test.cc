@@ -6,34 +6,8 @@
 #include <limits>
 #include <new>
 
+#include "allocation_counter.h"  // this program's operator new
 #include "test_util.h"
-
-namespace {
-std::atomic<long> g_news{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-// GCC 12 at -O1 (the FTC_SANITIZE build) warns -Wmismatched-new-delete on the frees below:
-// it pairs them with the operator new they replace, not with the malloc that this operator
-// new returns. A false positive: every pointer these deletes receive came from std::malloc.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-void* operator new(std::size_t n) {
-  if (g_counting.load()) g_news.fetch_add(1);
-  void* p = std::malloc(n == 0 ? 1 : n);
-  if (p == nullptr) std::abort();
-  return p;
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 namespace {
 using namespace ftc_test;
