@@ -2,7 +2,13 @@
 # Nguyen et al., "Universal adaptive fault-tolerant control of a multicopter UAV".
 # Signals are those of the normalised loop models (synth/multicopter/loop_model.h):
 #   r reference, y regulated output, u plant input (analysis point), d disturbance at the
-#   actuator input, n measurement noise. Formulas: docs/goals.md.
+#   actuator input, n noise on the measured output (both feedback paths), n_e noise on the
+#   tracking-error measurement only, meas(k) the controller's measurement channels (analysis
+#   points). Formulas and the readings below: docs/goals.md.
+# Requirements 2, 4 and 6 use the readings under which the paper's published gains reproduce
+# its Table 2 and Table 3 (tests/design/paper_tables_test.cc); the physical alternatives are
+# given in the comments of each (the readings in force before: margins at u with all loops
+# closed, noise n on both paths, the clamped overshoot mapping).
 name: medium multicopter (paper Table 1)
 requirements:
   - id: "1"
@@ -33,6 +39,7 @@ requirements:
     from: r
     to: y
     max_percent: 1
+    mapping: second_order    # systune's; `clamped` demands no peaking at all below 4.3 %
 
   - id: "3"
     description: closed-loop poles, damping > 0.6, decay rate > 1.5
@@ -40,10 +47,26 @@ requirements:
     min_damping: 0.6
     min_decay: 1.5
 
+  # Requirement 4 as the paper's numbers read it: its Table 2 value 0.6 is the goal's floor
+  # alpha = 0.599 (12 dB), reached only where the measured loop transfer is lossless or zero;
+  # with the rate feedback alone closed L = K_rate (1 - gamma) / s, which reproduces it. The
+  # physical reading (all loops closed, `openings` removed) gives 1.3 to 1.7 on the paper's
+  # gains (docs/goals.md, "Requirement 4").
   - id: "4"
-    description: stability margins at the plant input, gain margin > 12 dB, phase margin > 45 deg
+    description: stability margins at the plant input with the rate loop alone closed, gain margin > 12 dB, phase margin > 45 deg
     type: margins
+    loops: [x_pitch, y_roll]
     at: u
+    openings: [meas(1), meas(2), meas(3), meas(5)]
+    gain_margin_db: 12
+    phase_margin_deg: 45
+
+  - id: "4zpsi"
+    description: stability margins at the plant input with the rate loop alone closed (z, psi), gain margin > 12 dB, phase margin > 45 deg
+    type: margins
+    loops: [z, psi]
+    at: u
+    openings: [meas(1), meas(3)]
     gain_margin_db: 12
     phase_margin_deg: 45
 
@@ -54,10 +77,13 @@ requirements:
     to: y
     max_gain: {gains: [0.01, 0.01, 1], frequencies: [0, 0.1, 1]}
 
+  # Requirement 6: noise on the tracking-error measurement (the state feedback reads the
+  # plant states), which reproduces the paper's 1.00; `from: n` (noise on both feedback paths)
+  # gives 2.05 on the paper's gains.
   - id: "6"
-    description: noise rejection, frd([1 1 1e-3 1e-4], [0 10 100 1000]) from measurement noise to the output
+    description: noise rejection, frd([1 1 1e-3 1e-4], [0 10 100 1000]) from tracking-error measurement noise to the output
     type: gain
-    from: n
+    from: n_e
     to: y
     max_gain: {gains: [1, 1, 1.0e-3, 1.0e-4], frequencies: [0, 10, 100, 1000]}
 

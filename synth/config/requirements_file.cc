@@ -215,11 +215,11 @@ Requirement ParseOne(const io::Node& item) {
   if (type == "tracking") {
     r.type = GoalType::kTracking;
     item.ExpectOnlyKeys({"id", "type", "description", "loops", "hard", "focus", "from", "to",
-                         "response_time", "dc_error", "peak_error"});
+                         "openings", "response_time", "dc_error", "peak_error"});
   } else if (type == "overshoot") {
     r.type = GoalType::kOvershoot;
     item.ExpectOnlyKeys({"id", "type", "description", "loops", "hard", "focus", "from", "to",
-                         "max_percent"});
+                         "openings", "max_percent", "mapping"});
   } else if (type == "poles") {
     r.type = GoalType::kPoles;
     item.ExpectOnlyKeys({"id", "type", "description", "loops", "hard", "min_damping",
@@ -227,11 +227,11 @@ Requirement ParseOne(const io::Node& item) {
   } else if (type == "margins") {
     r.type = GoalType::kMargins;
     item.ExpectOnlyKeys({"id", "type", "description", "loops", "hard", "focus", "at",
-                         "gain_margin_db", "phase_margin_deg"});
+                         "openings", "gain_margin_db", "phase_margin_deg"});
   } else if (type == "gain") {
     r.type = GoalType::kGain;
     item.ExpectOnlyKeys({"id", "type", "description", "loops", "hard", "focus", "from", "to",
-                         "max_gain", "weight"});
+                         "openings", "max_gain", "weight"});
   } else {
     type_node.Fail("unknown goal type (expected tracking, overshoot, poles, margins or gain)");
   }
@@ -256,6 +256,7 @@ Requirement ParseOne(const io::Node& item) {
   }
   if (const auto h = item.Optional("hard")) r.hard = h->AsBool();
   if (const auto f = item.Optional("focus")) r.focus = Band(*f);
+
 
   switch (r.type) {
     case GoalType::kTracking: {
@@ -286,6 +287,11 @@ Requirement ParseOne(const io::Node& item) {
       r.max_overshoot_percent = m.AsPositiveDouble();
       if (r.max_overshoot_percent < 1e-6) m.Fail("must be at least 1e-06 %");
       if (!(r.max_overshoot_percent < 100.0)) m.Fail("max_percent must be below 100");
+      if (const auto mp = item.Optional("mapping")) {
+        if (!goals::ParseOvershootMapping(mp->AsString(), &r.overshoot_mapping)) {
+          mp->Fail("unknown overshoot mapping (expected second_order or clamped)");
+        }
+      }
       break;
     }
     case GoalType::kPoles: {
@@ -326,6 +332,19 @@ Requirement ParseOne(const io::Node& item) {
       CheckSignals(item, "to", r.to, kinds);
       ReadGainWeight(item, r);
       break;
+  }
+  if (item.Has("openings")) {
+    r.openings = SignalList(item["openings"]);
+    CheckSignals(item, "openings", r.openings, kinds);
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < r.openings.size(); ++i) {
+      const io::Node n = item["openings"];
+      const io::Node at = n.IsSequence() ? n.At(i) : n;
+      if (!seen.insert(r.openings[i]).second) at.Fail("opening '" + r.openings[i] + "' named twice");
+      for (const std::string& a : r.at) {
+        if (a == r.openings[i]) at.Fail("'" + a + "' is both measured ('at') and opened");
+      }
+    }
   }
   return r;
 }

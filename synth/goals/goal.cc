@@ -1,5 +1,7 @@
 #include "synth/goals/goal.h"
 
+#include "synth/lti/minimal_realization.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -12,12 +14,19 @@ std::vector<std::string> Concat(std::vector<std::string> a, const std::vector<st
 }
 
 // The generalised plant from `from` (+ controls) to `to` (+ measurements).
+// `openings`: analysis points cut while the goal is measured (systune's Openings).
 GoalPlant PlantFor(const lti::Interconnection& model, const ControllerPorts& ports,
-                   const std::vector<std::string>& from, const std::vector<std::string>& to) {
-  const lti::StateSpace P =
-      model.IoTransfer(Concat(from, ports.controls), Concat(to, ports.measurements));
+                   const std::vector<std::string>& from, const std::vector<std::string>& to,
+                   const std::vector<std::string>& openings = {}) {
+  lti::StateSpace P =
+      model.IoTransfer(Concat(from, ports.controls), Concat(to, ports.measurements), openings);
+  // With loops opened, states cut off from the goal's inputs and outputs (an integrator chain
+  // whose feedback is open) are not the goal's "stabilised dynamics" (systune): drop them, so
+  // that the implicit stability constraint sees only what the goal measures.
+  if (!openings.empty()) P = lti::MinimalRealization(P);
   // Names may stand for vector signals: count the controller's ports by what they expand to.
-  const lti::StateSpace ports_only = model.IoTransfer(ports.controls, ports.measurements);
+  const lti::StateSpace ports_only =
+      model.IoTransfer(ports.controls, ports.measurements, openings);
   return GoalPlant{P, P.nu() - ports_only.nu(), P.ny() - ports_only.ny()};
 }
 
@@ -38,10 +47,13 @@ Goal::Goal(const Requirement& requirement, const lti::Interconnection& model,
   spec.band = r.focus;
   switch (r.type) {
     case GoalType::kPoles:
+      if (!r.openings.empty()) {
+        throw std::invalid_argument("poles goal '" + r.id + "': openings apply to frequency-domain goals only");
+      }
       plant_ = PlantFor(model, ports, {}, {});
       return;
     case GoalType::kTracking: {
-      plant_ = PlantFor(model, ports, r.from, r.to);
+      plant_ = PlantFor(model, ports, r.from, r.to, r.openings);
       if (plant_.nw != plant_.nz) {
         throw std::invalid_argument("tracking goal '" + r.id + "': needs as many references as outputs");
       }
@@ -54,11 +66,11 @@ Goal::Goal(const Requirement& requirement, const lti::Interconnection& model,
       break;
     }
     case GoalType::kOvershoot:
-      plant_ = PlantFor(model, ports, r.from, r.to);
-      spec.scale = 1.0 / PeakGainForOvershoot(r.max_overshoot_percent);
+      plant_ = PlantFor(model, ports, r.from, r.to, r.openings);
+      spec.scale = 1.0 / PeakGainForOvershoot(r.max_overshoot_percent, r.overshoot_mapping);
       break;
     case GoalType::kMargins: {
-      plant_ = PlantFor(model, ports, r.at, r.at);
+      plant_ = PlantFor(model, ports, r.at, r.at, r.openings);
       // S - I/2: the balanced (skew 0) disk-margin test, alpha_max = 1 / ||S - I/2||_inf.
       plant_.P.D.topLeftCorner(plant_.nz, plant_.nw) -=
           0.5 * Eigen::MatrixXd::Identity(plant_.nz, plant_.nw);
@@ -66,7 +78,7 @@ Goal::Goal(const Requirement& requirement, const lti::Interconnection& model,
       break;
     }
     case GoalType::kGain:
-      plant_ = PlantFor(model, ports, r.from, r.to);
+      plant_ = PlantFor(model, ports, r.from, r.to, r.openings);
       if (r.weight.nx() > 0 || r.weight.D.size() > 0) spec.left = Replicate(r.weight, plant_.nz);
       break;
   }

@@ -14,6 +14,15 @@
 
 namespace ftc::goals {
 
+// How a maximum overshoot becomes a peak-gain bound (docs/goals.md, "Overshoot"). Both use
+// the damping of the second-order system with that overshoot,
+// zeta = -ln(OS) / sqrt(pi^2 + ln(OS)^2), and its resonance formula 2 zeta sqrt(1 - zeta^2):
+//   kSecondOrder  Mp = 1 / (2 zeta sqrt(1 - zeta^2)) for every zeta in (0, 1) (what systune's
+//                 numbers show: it gives the paper's 0.93 for 1 % on the paper's gains);
+//   kClamped      the same for zeta < 1/sqrt(2), Mp = 1 above (the textbook resonant peak: a
+//                 second-order system with zeta >= 1/sqrt(2) has no peak above 1).
+enum class OvershootMapping { kSecondOrder, kClamped };
+
 enum class GoalType {
   kTracking,   // || W_track (I - T_{from->to}) ||_inf over the focus band, W_track = 1/MaxError
   kOvershoot,  // || T_{from->to} ||_inf / Mp(max overshoot)
@@ -34,6 +43,9 @@ struct Requirement {
 
   std::vector<std::string> from, to;  // signals (tracking, overshoot, gain)
   std::vector<std::string> at;        // analysis points (margins)
+  // Analysis points where the loop is cut while this goal is measured (systune's Openings);
+  // frequency-domain goals only.
+  std::vector<std::string> openings;
 
   // kTracking (systune TuningGoal.Tracking): MaxError(s) = (PeakError s + wc DCError)/(s + wc),
   // wc = 2 / ResponseTime.
@@ -42,6 +54,7 @@ struct Requirement {
   double peak_error = 0.0;
   // kOvershoot: percent.
   double max_overshoot_percent = 0.0;
+  OvershootMapping overshoot_mapping = OvershootMapping::kSecondOrder;
   // kPoles
   PoleRegion poles;
   // kMargins: targets, turned into the disk size alpha_target.
@@ -60,10 +73,12 @@ struct Requirement {
   bool AppliesTo(const std::string& loop) const;
 };
 
-// The peak-gain bound that stands for a maximum overshoot (our mapping; docs/goals.md):
-// zeta = -ln(OS) / sqrt(pi^2 + ln(OS)^2) for the second-order system with that overshoot,
-// Mp = 1 / (2 zeta sqrt(1 - zeta^2)) for zeta < 1/sqrt(2), else 1.
-double PeakGainForOvershoot(double overshoot_percent);
+// The peak-gain bound Mp that stands for a maximum overshoot (OvershootMapping above).
+// 1 % gives zeta = 0.8261 and Mp = 1.0739 (kSecondOrder) or 1 (kClamped).
+double PeakGainForOvershoot(double overshoot_percent,
+                            OvershootMapping mapping = OvershootMapping::kSecondOrder);
+const char* OvershootMappingName(OvershootMapping mapping);
+bool ParseOvershootMapping(const std::string& name, OvershootMapping* mapping);
 
 // The disk size for margin targets is lti::DiskAlphaForTargets (synth/lti/margins.h).
 

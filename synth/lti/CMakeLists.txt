@@ -8,6 +8,7 @@ add_library(ftc_lti
   pole_placement.cc
   step_response.cc
   margins.cc
+  minimal_realization.cc
 )
 add_library(ftc::lti ALIAS ftc_lti)
 target_include_directories(ftc_lti PUBLIC ${PROJECT_SOURCE_DIR})

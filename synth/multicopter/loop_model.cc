@@ -92,7 +92,7 @@ lti::Interconnection BuildLoopModel(LoopKind kind, double gamma, const LoopModel
   pick_y(0, 0) = 1.0;
   blocks.push_back(lti::GainBlock("output", pick_y, {"xs"}, {"y"}));
   blocks.push_back(lti::SumBlock("y_m = y + n"));
-  blocks.push_back(lti::SumBlock("e = r - y_m"));
+  blocks.push_back(lti::SumBlock("e = r - y_m - n_e"));
   blocks.push_back(lti::MakeBlock(
       "integrator",
       lti::StateSpace::Make(Eigen::MatrixXd::Zero(1, 1), I1, I1, Eigen::MatrixXd::Zero(1, 1)),
@@ -106,7 +106,9 @@ lti::Interconnection BuildLoopModel(LoopKind kind, double gamma, const LoopModel
   blocks.push_back(lti::GainBlock("measure", M, meas_in, lti::Expand(kMeasurementSignal, n + 1)));
   std::vector<std::string> outputs = {"y", "e", "u"};
   for (const auto& m : lti::Expand(kMeasurementSignal, n + 1)) outputs.push_back(m);
-  return lti::Connect(blocks, {"r", "d", "n", kControlSignal}, outputs, {"u"});
+  std::vector<std::string> points = {"u"};
+  for (const auto& m : lti::Expand(kMeasurementSignal, n + 1)) points.push_back(m);
+  return lti::Connect(blocks, {"r", "d", "n", "n_e", kControlSignal}, outputs, points);
 }
 
 }  // namespace ftc::multicopter

@@ -16,12 +16,17 @@
 //                                  tau = 0.01 s in the paper, section 3.4; identity when off)
 //   plant input = (1 - gamma) "u_f"   ->  states "xs(1..n)",  "y" = xs(1)
 //   "y_m" = "y" + "n"            (measurement noise on the regulated output)
-//   "e" = "r" - "y_m",  "e_I" = integral of "e"   (the integral state, section 3.1)
+//   "e" = "r" - "y_m" - "n_e",  "e_I" = integral of "e"   (the integral state, section 3.1;
+//                                 "n_e" is noise on the tracking-error measurement only:
+//                                 the reading of requirement 6 that reproduces the paper's
+//                                 Table 2, where the state feedback reads the plant states)
 //   "meas" = [-y_m, -xs(2), ..., -xs(n), e_I]   (what the static controller reads)
 //
 // so that the controller u = K meas with K = [K_1 ... K_n, K_i] (the paper's gains, e.g.
 // [K_x K_xdot K_theta K_q K_ix]) is the paper's law  u = -K_x x + K_ix e_I  (section 3.1).
-// External inputs: r, d, n, u_c. External outputs: y, e, u, meas(1..n+1). Analysis point: u.
+// External inputs: r, d, n, n_e, u_c. External outputs: y, e, u, meas(1..n+1). Analysis
+// points: u and every measurement channel meas(1..n+1) (for loop openings, e.g. the margins
+// of the rate loop alone, docs/goals.md).
 
 #include <string>
 #include <vector>

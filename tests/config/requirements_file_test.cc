@@ -13,7 +13,8 @@ const std::string kRoot = FTC_SOURCE_DIR;
 
 TEST(RequirementsFile, ThePapersTableOne) {
   const RequirementSet set = LoadRequirements(kRoot + "/requirements/medium_multicopter.yaml");
-  ASSERT_EQ(set.requirements.size(), 8u);  // 7 requirements, tracking split x/y/z and psi
+  // 7 requirements: tracking split x/y/z and psi, margins split by the loops' rate channel.
+  ASSERT_EQ(set.requirements.size(), 9u);
   const auto& track = set.requirements[0];
   EXPECT_EQ(track.type, goals::GoalType::kTracking);
   EXPECT_EQ(track.response_time, 3.0);
@@ -26,9 +27,17 @@ TEST(RequirementsFile, ThePapersTableOne) {
   EXPECT_EQ(poles.poles.min_damping, 0.6);
   EXPECT_EQ(poles.poles.min_decay, 1.5);
   EXPECT_TRUE(std::isinf(poles.poles.max_frequency));
-  const auto& dist = set.requirements[5];
+  const auto& overshoot = set.requirements[2];
+  EXPECT_EQ(overshoot.overshoot_mapping, goals::OvershootMapping::kSecondOrder);
+  const auto& margins = set.requirements[4];
+  EXPECT_EQ(margins.at, std::vector<std::string>{"u"});
+  EXPECT_EQ(margins.openings, (std::vector<std::string>{"meas(1)", "meas(2)", "meas(3)", "meas(5)"}));
+  EXPECT_FALSE(margins.AppliesTo("z"));
+  EXPECT_EQ(set.requirements[5].openings, (std::vector<std::string>{"meas(1)", "meas(3)"}));
+  const auto& dist = set.requirements[6];
   EXPECT_TRUE(dist.weight_from_profile);
   EXPECT_EQ(dist.weight.nx(), 2);  // W = 1/(s + 0.1)^2
+  EXPECT_EQ(set.requirements[7].from, std::vector<std::string>{"n_e"});
 }
 
 struct Bad {
@@ -109,11 +118,33 @@ INSTANTIATE_TEST_SUITE_P(
             "    max_percent: 5\n",
             "r.yaml:5: requirements[0].to[0]: unknown signal 'q' for 'to' of loop x_pitch "
             "(expected one of: e, meas, u, y) (value: 'q')"},
+        Bad{"opening_not_a_point",
+            "requirements:\n  - id: a\n    type: margins\n    loops: psi\n    at: u\n"
+            "    openings: [meas(5)]\n    gain_margin_db: 6\n    phase_margin_deg: 30\n",
+            "r.yaml:6: requirements[0].openings[0]: unknown signal 'meas(5)' for 'openings' of loop "
+            "psi (expected one of: meas, u) (value: 'meas(5)')"},
+        Bad{"opening_also_measured",
+            "requirements:\n  - id: a\n    type: margins\n    at: u\n"
+            "    openings: [meas(1), u]\n    gain_margin_db: 6\n    phase_margin_deg: 30\n",
+            "r.yaml:5: requirements[0].openings[1]: 'u' is both measured ('at') and opened (value: 'u')"},
+        Bad{"opening_twice",
+            "requirements:\n  - id: a\n    type: gain\n    from: d\n    to: y\n"
+            "    openings: [meas(1), meas(1)]\n    weight: {gain: 1}\n",
+            "r.yaml:6: requirements[0].openings[1]: opening 'meas(1)' named twice (value: 'meas(1)')"},
+        Bad{"poles_with_openings",
+            "requirements:\n  - id: a\n    type: poles\n    min_decay: 1\n    openings: [meas(1)]\n",
+            "r.yaml:5: requirements[0].openings: unknown key (expected one of: id, type, description, "
+            "loops, hard, min_damping, min_decay, max_frequency)"},
+        Bad{"overshoot_mapping_unknown",
+            "requirements:\n  - id: a\n    type: overshoot\n    from: r\n    to: y\n"
+            "    max_percent: 5\n    mapping: textbook\n",
+            "r.yaml:7: requirements[0].mapping: unknown overshoot mapping (expected second_order or "
+            "clamped) (value: 'textbook')"},
         Bad{"margins_not_at_a_point",
             "requirements:\n  - id: a\n    type: margins\n    loops: psi\n    at: y\n"
             "    gain_margin_db: 6\n    phase_margin_deg: 30\n",
             "r.yaml:5: requirements[0].at: unknown signal 'y' for 'at' of loop psi (expected one "
-            "of: u) (value: 'y')"},
+            "of: meas, u) (value: 'y')"},
         Bad{"empty_pole_region",
             "requirements:\n  - id: a\n    type: poles\n    min_decay: 2\n    max_frequency: 1\n",
             "r.yaml:5: requirements[0].max_frequency: max_frequency must be greater than "

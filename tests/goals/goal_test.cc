@@ -81,7 +81,60 @@ TEST(Goal, OvershootIsPeakGainOverMp) {
   const double mp = 1.0 / (2 * zeta * std::sqrt(1 - zeta * zeta));
   EXPECT_NEAR(PeakGainForOvershoot(20.0), mp, 1e-15);
   EXPECT_NEAR(g.Certified(Gain(3.0)).value, 1.0 / mp, kCertifiedTol);
-  EXPECT_EQ(PeakGainForOvershoot(1.0), 1.0);  // zeta(1 %) = 0.826 > 1/sqrt(2): no resonance
+  // Above zeta = 1/sqrt(2) (overshoot below 4.3 %) the two mappings part: the clamped one
+  // demands no peak at all, the second-order one (systune's) keeps 1/(2 zeta sqrt(1 - zeta^2)).
+  EXPECT_EQ(PeakGainForOvershoot(20.0, OvershootMapping::kClamped), mp);
+  EXPECT_EQ(PeakGainForOvershoot(1.0, OvershootMapping::kClamped), 1.0);
+  const double z1 = -std::log(0.01) / std::sqrt(std::numbers::pi * std::numbers::pi +
+                                                std::log(0.01) * std::log(0.01));
+  EXPECT_NEAR(z1, 0.8261, 1e-4);
+  EXPECT_NEAR(PeakGainForOvershoot(1.0), 1.0 / (2 * z1 * std::sqrt(1 - z1 * z1)), 1e-15);
+  // The paper's Table 2 value for 1 % on a loop that peaks at DC with gain 1: 0.93.
+  EXPECT_NEAR(1.0 / PeakGainForOvershoot(1.0), 0.931073, 1e-6);
+  // Both are 1 at zeta = 1/sqrt(2) (overshoot exp(-pi) = 4.32 %).
+  EXPECT_NEAR(PeakGainForOvershoot(100.0 * std::exp(-std::numbers::pi)), 1.0, 1e-12);
+  r.max_overshoot_percent = 1.0;
+  const Goal g1(r, IntegratorLoop(), kPorts, lti::LogSpace(1e-3, 1e3, 100));
+  EXPECT_NEAR(g1.Certified(Gain(3.0)).value, 1.0 / PeakGainForOvershoot(1.0), kCertifiedTol);
+  r.overshoot_mapping = OvershootMapping::kClamped;
+  const Goal g2(r, IntegratorLoop(), kPorts, lti::LogSpace(1e-3, 1e3, 100));
+  EXPECT_NEAR(g2.Certified(Gain(3.0)).value, 1.0, kCertifiedTol);
+}
+
+TEST(Goal, MarginsWithOpeningsMeasureTheRemainingLoopAndIgnoreCutOffStates) {
+  // x-pitch loop model: with every feedback channel but the rate q opened, the loop at u is
+  // L = K_q (1 - gamma) / s whatever the other gains, so f = alpha_target / 2 (the integrator
+  // of the test above). The position, velocity, angle and integral states are then cut off
+  // from the goal (their feedback is open: eigenvalues at 0); the goal's stabilised dynamics
+  // exclude them, so the value is finite.
+  Requirement r;
+  r.type = GoalType::kMargins;
+  r.at = {"u"};
+  r.openings = {"meas(1)", "meas(2)", "meas(3)", "meas(5)"};
+  r.gain_margin_db = 12.0;
+  r.phase_margin_deg = 45.0;
+  const double alpha = lti::DiskAlphaForTargets(12.0, 45.0);
+  const ControllerPorts ports{{multicopter::kControlSignal}, {multicopter::kMeasurementSignal}};
+  for (double gamma : {0.0, 0.5}) {
+    const lti::Interconnection m =
+        multicopter::BuildLoopModel(multicopter::LoopKind::kXPitch, gamma, {});
+    const Goal g(r, m, ports, lti::LogSpace(1e-3, 1e3, 100));
+    EXPECT_EQ(g.plant().P.nx(), 1) << "only the rate state is seen";
+    Eigen::MatrixXd K(1, 5);
+    K << 30.0, 17.7, 56.3, 9.9, 24.5;
+    EXPECT_NEAR(g.Certified(K).value, alpha / 2.0, kCertifiedTol) << gamma;
+    K(0, 0) = -100.0;  // a gain on an opened channel changes nothing
+    EXPECT_NEAR(g.Certified(K).value, alpha / 2.0, kCertifiedTol) << gamma;
+    K(0, 3) = -1.0;    // a destabilising rate gain does
+    EXPECT_TRUE(std::isinf(g.Certified(K).value)) << gamma;
+  }
+  // All loops closed (no openings): the disk margin of the full loop, above the floor.
+  r.openings.clear();
+  const Goal closed(r, multicopter::BuildLoopModel(multicopter::LoopKind::kXPitch, 0.0, {}), ports,
+                    lti::LogSpace(1e-3, 1e3, 100));
+  Eigen::MatrixXd K(1, 5);
+  K << 30.0, 17.7, 56.3, 9.9, 24.5;
+  EXPECT_GT(closed.Certified(K).value, 1.3);
 }
 
 TEST(Goal, MarginsOfAnIntegratorLoopAreTheBalancedDiskBound) {

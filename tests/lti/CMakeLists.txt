@@ -13,3 +13,4 @@ ftc_add_test(lti_margins_test SOURCES margins_test.cc LIBS ftc::lti)
 # process per case (0.6 s each); a failure still names the case in the output.
 ftc_add_test(lti_octave_reference_test ONE_CTEST SOURCES octave_reference_test.cc
              LIBS ftc::lti yaml-cpp)
+ftc_add_test(lti_minimal_realization_test SOURCES minimal_realization_test.cc LIBS ftc::lti)
