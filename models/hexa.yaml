@@ -5,7 +5,7 @@
 name: hexa
 requirements: ../requirements/medium_multicopter.yaml
 airframe: airframes/firefly_npnpnp.yaml
-synthesis: {starts: 3, seed: 1}
+synthesis: {starts: 3, seed: 1, lexicographic_stages: 4}
 output:
   header: ../generated/hexa.hpp
   report: ../out/hexa/report.json

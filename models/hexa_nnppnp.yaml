@@ -3,7 +3,7 @@
 name: hexa_nnppnp
 requirements: ../requirements/medium_multicopter.yaml
 airframe: airframes/firefly_nnppnp.yaml
-synthesis: {starts: 3, seed: 1}
+synthesis: {starts: 3, seed: 1, lexicographic_stages: 4}
 output:
   header: ../generated/hexa_nnppnp.hpp
   report: ../out/hexa_nnppnp/report.json

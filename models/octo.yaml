@@ -2,7 +2,7 @@
 name: octo
 requirements: ../requirements/medium_multicopter.yaml
 airframe: airframes/octo.yaml
-synthesis: {starts: 3, seed: 1}
+synthesis: {starts: 3, seed: 1, lexicographic_stages: 4}
 output:
   header: ../generated/octo.hpp
   report: ../out/octo/report.json

@@ -3,7 +3,7 @@
 name: quad
 requirements: ../requirements/medium_multicopter.yaml
 airframe: airframes/hummingbird_plus.yaml
-synthesis: {starts: 3, seed: 1}
+synthesis: {starts: 3, seed: 1, lexicographic_stages: 4}
 output:
   header: ../generated/quad.hpp
   report: ../out/quad/report.json

@@ -2,7 +2,7 @@
 name: quad_x
 requirements: ../requirements/medium_multicopter.yaml
 airframe: airframes/quad_x.yaml
-synthesis: {starts: 3, seed: 1}
+synthesis: {starts: 3, seed: 1, lexicographic_stages: 4}
 output:
   header: ../generated/quad_x.hpp
   report: ../out/quad_x/report.json

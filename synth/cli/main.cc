@@ -33,6 +33,10 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", synth.quiet, "No progress on stderr");
   app.add_option("--starts", synth.random_starts, "Random starts per loop (default 3)");
   app.add_option("--seed", synth.seed, "Seed of the random starts (default 1)");
+  app.add_option("--lexicographic-stages", synth.lexicographic_stages,
+                 "Stages after the min-max one that drive the other goals down with the worst "
+                 "held (default: the configuration's, 4; 0: off)")
+      ->check(CLI::Range(0, 20));
   app.add_option("--threads", synth.threads, "Threads (default: all cores)");
   app.add_option("--solver", synth.solver, "Inner solver: slsqp (default) or ipopt");
   app.add_option("--max-evaluations", synth.max_evaluations,

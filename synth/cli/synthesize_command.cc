@@ -250,6 +250,8 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o, const design:
   tuner::TunerOptions t;
   t.random_starts = config.starts;
   t.seed = config.seed;
+  t.lexicographic_stages = config.lexicographic_stages;
+  if (o.lexicographic_stages >= 0) t.lexicographic_stages = o.lexicographic_stages;
   if (o.random_starts >= 0) t.random_starts = o.random_starts;
   if (o.seed >= 0) t.seed = static_cast<std::uint64_t>(o.seed);
   t.threads = o.threads;
@@ -267,7 +269,8 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o, const design:
   CheckOutputPaths(config, o);
   if (!o.quiet) t.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   const design::SynthesisResult s = design::Synthesize(config, t, tune);
-  const design::Evaluation e = design::EvaluateDesign(config, s.schedule);
+  design::Evaluation e = design::EvaluateDesign(config, s.schedule);
+  design::AttachFirstStage(design::EvaluateDesign(config, s.first_stage), s.first_stage, s.schedule, e);
   // Files are written only for a feasible design (the tuner's certificate: stable at every
   // design point, hard goals met) that also passes the independent stability check of
   // EmitDesignOutputs: never a header with gains that fail it.
@@ -315,9 +318,15 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o, const design:
   } else {
     out.text = report::FormatEvaluation(e);
     for (const auto& l : s.loops) {
-      out.text += fmt::format("{}: {} starts, best {}, certified worst soft {:.4g}, {:.2f} s{}\n",
+      std::string stages;
+      for (std::size_t k = 1; k < l.result.stages.size(); ++k) {
+        const auto& st = l.result.stages[k];
+        stages += fmt::format("{}{:.4g}{}", k == 1 ? ", lexicographic stages (worst free goal): " : " -> ",
+                              st.worst_free, st.accepted ? "" : " (rejected)");
+      }
+      out.text += fmt::format("{}: {} starts, best {}, certified worst soft {:.4g}{}, {:.2f} s{}\n",
                               l.loop, l.result.starts.size(), l.result.best_start,
-                              l.result.certified.worst_soft, l.seconds,
+                              l.result.certified.worst_soft, stages, l.seconds,
                               l.result.feasible ? "" : ", INFEASIBLE");
     }
     out.text += fmt::format("synthesis {} in {:.2f} s\n", out.feasible ? "feasible" : "INFEASIBLE",

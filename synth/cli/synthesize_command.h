@@ -19,6 +19,7 @@ struct SynthesizeOptions {
   bool quiet = false;
   int random_starts = -1;      // < 0: the default
   long long seed = -1;         // < 0: the default
+  int lexicographic_stages = -1;  // < 0: the configuration's
   int threads = 0;
   std::string solver = "slsqp";
   int max_evaluations = -1;    // < 0: the default (tuner::InnerOptions); else >= 1 per round

@@ -195,7 +195,7 @@ DesignConfig ParseDesignConfig(const io::Node& root) {
     c.has_airframe = true;
   }
   if (const auto s = root.Optional("synthesis")) {
-    s->ExpectOnlyKeys({"starts", "seed"});
+    s->ExpectOnlyKeys({"starts", "seed", "lexicographic_stages"});
     if (const auto st = s->Optional("starts")) {
       const long v = st->AsInt();
       if (v < 0 || v > 1000) st->Fail("starts must be between 0 and 1000");
@@ -205,6 +205,11 @@ DesignConfig ParseDesignConfig(const io::Node& root) {
       const long v = sd->AsInt();
       if (v < 0) sd->Fail("seed must not be negative");
       c.seed = static_cast<std::uint64_t>(v);
+    }
+    if (const auto ls = s->Optional("lexicographic_stages")) {
+      const long v = ls->AsInt();
+      if (v < 0 || v > 20) ls->Fail("lexicographic_stages must be between 0 and 20");
+      c.lexicographic_stages = static_cast<int>(v);
     }
   }
   if (const auto o = root.Optional("output")) {

@@ -10,7 +10,7 @@
 //   table_gammas: [0, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1]  # optional: Table 3 columns, in [0, 1]
 //   airframe: airframes/firefly_npnpnp.yaml   # optional for `evaluate`, needed for a header:
 //                                         # a file (relative to this one) or an inline mapping
-//   synthesis: {starts: 3, seed: 1}       # optional tuner options
+//   synthesis: {starts: 3, seed: 1, lexicographic_stages: 4}   # optional tuner options
 //   output:                               # optional; paths relative to this file
 //     header: ../generated/hexa.hpp       #   the generated C++ header
 //     report: ../out/hexa/report.json     #   the JSON report
@@ -78,6 +78,7 @@ struct DesignConfig {
   airframe::Airframe airframe;
   int starts = 3;               // random starts per loop
   std::uint64_t seed = 1;
+  int lexicographic_stages = 4;  // stages after the min-max one (synth/tuner/tuner.h); 0: off
   std::string header_path;      // resolved; empty: no header
   std::string report_path;      // resolved; empty: no report file
 

@@ -65,4 +65,22 @@ Evaluation EvaluateDesign(const config::DesignConfig& config, const control::Gai
   return e;
 }
 
+void AttachFirstStage(const Evaluation& first, const control::GainSchedule& first_gains,
+                      const control::GainSchedule& final_gains, Evaluation& final) {
+  for (std::size_t l = 0; l < final.loops.size() && l < first.loops.size(); ++l) {
+    LoopEvaluation& f = final.loops[l];
+    const LoopEvaluation& s = first.loops[l];
+    const control::LoopGains* a = first_gains.Find(f.loop);
+    const control::LoopGains* b = final_gains.Find(f.loop);
+    if (a == nullptr || b == nullptr || a->coefficients == b->coefficients) continue;
+    f.has_first_stage = true;
+    for (std::size_t g = 0; g < f.goals.size() && g < s.goals.size(); ++g) {
+      f.goals[g].first_stage_worst = s.goals[g].worst;
+    }
+    for (std::size_t t = 0; t < f.table3.size() && t < s.table3.size(); ++t) {
+      f.table3[t].first_stage_scheduled = s.table3[t].scheduled;
+    }
+  }
+}
+
 }  // namespace ftc::design

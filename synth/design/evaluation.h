@@ -5,6 +5,7 @@
 // value of a loop - against gamma for the nominal controller (K(0) at every gamma, no
 // scheduling) and the scheduled one (K(gamma)), the paper's Table 3.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,16 +24,21 @@ struct GoalRow {
   double worst_gamma = 0.0;  // where
   double worst_frequency = 0.0;  // peak frequency there (NaN for pole goals)
   std::vector<double> per_point;  // at each design gamma
+  // The same worst value for the gains of the min-max stage, when they differ from the final
+  // ones (AttachFirstStage); NaN otherwise.
+  double first_stage_worst = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Table3Entry {
   double gamma = 0.0;
   double nominal = 0.0;    // combined objective with K(0)
   double scheduled = 0.0;  // combined objective with K(gamma)
+  double first_stage_scheduled = std::numeric_limits<double>::quiet_NaN();  // see GoalRow
 };
 
 struct LoopEvaluation {
   std::string loop;
+  bool has_first_stage = false;  // the first_stage_* values are set
   std::vector<double> design_gammas;
   std::vector<GoalRow> goals;
   std::vector<Table3Entry> table3;
@@ -54,5 +60,10 @@ LoopEvaluation EvaluateLoop(const LoopDesign& design, const control::LoopGains& 
 // Every loop of the configuration. Throws std::invalid_argument when `gains` lacks a loop or
 // a loop's gains have the wrong length.
 Evaluation EvaluateDesign(const config::DesignConfig& config, const control::GainSchedule& gains);
+
+// Copies the Table 2 and Table 3 values of `first` (the evaluation of the min-max stage's
+// gains) into `final` as its first_stage_* values, for the loops whose gains differ.
+void AttachFirstStage(const Evaluation& first, const control::GainSchedule& first_gains,
+                      const control::GainSchedule& final_gains, Evaluation& final);
 
 }  // namespace ftc::design

@@ -96,10 +96,15 @@ SynthesisResult Synthesize(const config::DesignConfig& config, const tuner::Tune
       ls.result.x = problem.initial;
     }
     ls.gains = GainsFromParameters(design, ls.result.x);
+    const control::LoopGains first =
+        ls.result.stages.empty() || ls.result.stages.front().x.size() != problem.num_params
+            ? ls.gains
+            : GainsFromParameters(design, ls.result.stages.front().x);
     if (!ls.result.feasible) ls.failures = DescribeFailures(problem, ls.result);
     ls.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     out.feasible = out.feasible && ls.result.feasible;
     out.schedule.loops.push_back(ls.gains);
+    out.first_stage.loops.push_back(first);
     out.loops.push_back(std::move(ls));
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -36,6 +36,9 @@ struct LoopSynthesis {
 
 struct SynthesisResult {
   control::GainSchedule schedule;
+  // The gains at the end of the min-max stage (tuner.h stage 1), before the lexicographic
+  // stages; equal to `schedule` where a loop ran none.
+  control::GainSchedule first_stage;
   std::vector<LoopSynthesis> loops;
   bool feasible = true;   // every loop stable at every design point and hard goals met
   double seconds = 0.0;

@@ -33,6 +33,11 @@ std::string FormatEvaluation(const design::Evaluation& e) {
     }
     out += "  Table 2: worst goal value over the design models (<= 1: met)\n";
     out += head + "\n" + vals + "\n";
+    if (loop.has_first_stage) {
+      std::string first = fmt::format("  {:<24}", "  min-max stage");
+      for (const auto& g : loop.goals) first += fmt::format(" {:>7}", Value(g.first_stage_worst));
+      out += first + "\n";
+    }
     for (const auto& g : loop.goals) {
       out += fmt::format("    {:>5} {:<10} {:>7} at gamma {:<5} {}\n", g.id,
                          goals::GoalTypeName(g.type), Value(g.worst), Gamma(g.worst_gamma),
@@ -48,7 +53,13 @@ std::string FormatEvaluation(const design::Evaluation& e) {
       nl += fmt::format(" {:>6}", Value(t.nominal));
       sl += fmt::format(" {:>6}", Value(t.scheduled));
     }
-    out += gl + "\n" + nl + "\n" + sl + "\n\n";
+    out += gl + "\n" + nl + "\n" + sl + "\n";
+    if (loop.has_first_stage) {
+      std::string fl = fmt::format("  {:<10}", "FTC minmax");
+      for (const auto& t : loop.table3) fl += fmt::format(" {:>6}", Value(t.first_stage_scheduled));
+      out += fl + "\n";
+    }
+    out += "\n";
   }
   return out;
 }
@@ -65,6 +76,7 @@ io::Json EvaluationJson(const design::Evaluation& e) {
       row["gamma"] = t.gamma;
       row["nominal"] = t.nominal;
       row["scheduled"] = t.scheduled;
+      if (loop.has_first_stage) row["scheduled_min_max_stage"] = t.first_stage_scheduled;
       t3.push_back(std::move(row));
     }
     l["table3"] = std::move(t3);
@@ -75,6 +87,7 @@ io::Json EvaluationJson(const design::Evaluation& e) {
       j["hard"] = g.hard;
       j["description"] = g.description;
       j["worst"] = g.worst;
+      if (loop.has_first_stage) j["worst_min_max_stage"] = g.first_stage_worst;
       j["worst_gamma"] = g.worst_gamma;
       j["worst_frequency"] = g.worst_frequency;
       io::Json per = io::Json::MakeArray();

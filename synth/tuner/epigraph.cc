@@ -9,8 +9,9 @@ Epigraph::Epigraph(const TuningProblem& problem, bool pointwise, bool exact_peak
     : problem_(problem), pointwise_(pointwise), exact_peak_(pointwise && exact_peak) {
   bool any_soft = false;
   for (const auto& p : problem_.points) {
-    for (const auto& g : p.goals) {
-      any_soft = any_soft || !g.requirement().hard;
+    for (std::size_t gi = 0; gi < p.goals.size(); ++gi) {
+      const auto& g = p.goals[gi];
+      any_soft = any_soft || (!g.requirement().hard && !p.IsHeld(gi));
       num_constraints_ += pointwise_ ? g.NumGridPoints() : 1;
       if (exact_peak_ && !g.IsPoleGoal()) num_constraints_ += 1;
     }
@@ -30,17 +31,19 @@ EpigraphEvaluation Epigraph::Evaluate(const Eigen::VectorXd& z, bool with_jacobi
   int row = 0;
   for (const auto& point : problem_.points) {
     const Eigen::MatrixXd K = point.gain.Evaluate(x);
-    for (const auto& goal : point.goals) {
+    for (std::size_t gi = 0; gi < point.goals.size(); ++gi) {
+      const auto& goal = point.goals[gi];
+      const bool held = point.IsHeld(gi);
       std::vector<goals::GoalValue> values =
           pointwise_ ? goal.OnGridPoints(K, with_jacobian)
                      : std::vector<goals::GoalValue>{goal.OnGrid(K)};
       if (exact_peak_ && !goal.IsPoleGoal()) values.push_back(goal.CertifiedWithGradient(K));
       for (const goals::GoalValue& v : values) {
-      const bool soft = !goal.requirement().hard || hard_as_soft_;
+      const bool soft = !held && (!goal.requirement().hard || hard_as_soft_);
       double value = v.value;
       const bool capped = !(value < kValueCap);  // also catches NaN and inf
       if (capped) value = kValueCap;
-      out.c[row] = soft ? value - t : value - 1.0;
+      out.c[row] = soft ? value - t : value - (held ? point.held_bounds[gi] : 1.0);
       if (soft) out.worst_soft = std::max(out.worst_soft, value);
       if (goal.requirement().hard) out.worst_hard = std::max(out.worst_hard, value);
       if (with_jacobian) {

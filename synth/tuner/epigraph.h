@@ -11,6 +11,9 @@
 // pole_goal.h), chained to x through the affine gain (control::AffineGain). Values are capped
 // at kValueCap so that an unstable intermediate point cannot hand the solver an infinity.
 // With no soft goal, the hard goals play the soft role too (minimise their largest value).
+// A held soft goal (TuningPoint::held_bounds, a lexicographic stage) is a constraint
+// c_{p,g}(z) = f^grid_{p,g}(x) - b_{p,g} <= 0 and leaves the objective; "soft" below means
+// soft and not held.
 //
 // Pointwise form (pointwise = true): every grid frequency of a frequency-domain goal is a
 // constraint of its own, c_{p,g,k}(z) = f_{p,g}(x, w_k) - t (or - 1), instead of one row for

@@ -18,7 +18,10 @@ bool Better(const CertifiedValues& a, const CertifiedValues& b) {
   const bool a_hard = a.worst_hard <= 1.0, b_hard = b.worst_hard <= 1.0;
   if (a_hard != b_hard) return a_hard;
   if (!a_hard && a.worst_hard != b.worst_hard) return a.worst_hard < b.worst_hard;
-  return a.worst_soft < b.worst_soft;
+  if (a.held_excess != b.held_excess && (a.held_excess > 0.0 || b.held_excess > 0.0)) {
+    return a.held_excess < b.held_excess;
+  }
+  return a.worst_free < b.worst_free;
 }
 
 std::string Value(double v) { return std::isinf(v) ? "Inf" : fmt::format("{:.4g}", v); }
@@ -39,8 +42,11 @@ std::vector<Eigen::VectorXd> StartPoints(const TuningProblem& p, const TunerOpti
   return starts;
 }
 
-StartResult RunStart(TuningProblem problem, int index, const Eigen::VectorXd& x0,
-                     const TunerOptions& options, std::mutex& progress_mutex) {
+// One start (or one lexicographic stage, `label` "stage k") from x0: the refinement rounds of
+// tuner.h.
+StartResult RunStart(TuningProblem problem, int index, const std::string& label,
+                     const Eigen::VectorXd& x0, const TunerOptions& options,
+                     std::mutex& progress_mutex) {
   const int n = problem.num_params;
   StartResult r;
   r.start = index;
@@ -84,7 +90,9 @@ StartResult RunStart(TuningProblem problem, int index, const Eigen::VectorXd& x0
         // Refine where the grid misses the certified value, and wherever a hard goal holds on
         // the grid but not exactly (a hard goal must be met by its certified value).
         const bool misses = certified - grid.value > options.grid_tolerance * std::max(certified, 1e-12);
-        const bool hard_violated = goal.requirement().hard && certified > 1.0 && grid.value < certified;
+        const double bound = point.IsHeld(g) ? point.held_bounds[g] : 1.0;
+        const bool constrained = goal.requirement().hard || point.IsHeld(g);
+        const bool hard_violated = constrained && certified > bound && grid.value < certified;
         if (misses || hard_violated) {
           const goals::GoalValue exact = goal.Certified(K);
           goal.AddFrequency(exact.frequency);
@@ -92,8 +100,8 @@ StartResult RunStart(TuningProblem problem, int index, const Eigen::VectorXd& x0
         }
       }
     }
-    say(fmt::format("  start {} round {}: Soft = {}, Hard = {}, stable = {}, evaluations = {} ({}){}",
-                    index, round, Value(r.certified.worst_soft), Value(r.certified.worst_hard),
+    say(fmt::format("  {} round {}: Soft = {}, Hard = {}, stable = {}, evaluations = {} ({}){}",
+                    label, round, Value(r.certified.worst_free), Value(r.certified.worst_hard),
                     r.certified.stable ? "yes" : "no", inner.evaluations, inner.status,
                     agree ? "" : " (grids refined)"));
     r.refinements = round;
@@ -118,10 +126,15 @@ CertifiedValues Certify(const TuningProblem& problem, const Eigen::VectorXd& x) 
   for (const auto& point : problem.points) {
     const Eigen::MatrixXd K = point.gain.Evaluate(x);
     std::vector<double> values;
-    for (const auto& goal : point.goals) {
+    for (std::size_t g = 0; g < point.goals.size(); ++g) {
+      const auto& goal = point.goals[g];
       const double v = goal.Certified(K).value;
       values.push_back(v);
-      if (!goal.requirement().hard || !any_soft) c.worst_soft = std::max(c.worst_soft, v);
+      if (!goal.requirement().hard || !any_soft) {
+        c.worst_soft = std::max(c.worst_soft, v);
+        if (!point.IsHeld(g)) c.worst_free = std::max(c.worst_free, v);
+      }
+      if (point.IsHeld(g)) c.held_excess = std::max(c.held_excess, v / point.held_bounds[g] - 1.0);
       if (goal.requirement().hard) c.worst_hard = std::max(c.worst_hard, v);
     }
     c.values.push_back(std::move(values));
@@ -131,6 +144,113 @@ CertifiedValues Certify(const TuningProblem& problem, const Eigen::VectorXd& x) 
   }
   return c;
 }
+
+namespace {
+
+// True when no parameter moves goal g of `point` at x to first order: the gradient of its
+// certified value (at its peak; pole goals: the worst pole's), chained through the affine gain
+// and scaled by each parameter's magnitude (max(|x_i|, start_scale_i)), is below
+// kImmovableTolerance times max(1, f). A goal at a model whose gain no parameter reaches has
+// a gradient of exactly zero.
+constexpr double kImmovableTolerance = 1e-8;
+
+bool Immovable(const TuningProblem& problem, const TuningPoint& point, std::size_t g,
+               const Eigen::VectorXd& x) {
+  const Eigen::MatrixXd K = point.gain.Evaluate(x);
+  const goals::GoalValue v = point.goals[g].CertifiedWithGradient(K);
+  if (!std::isfinite(v.value) || v.dK.size() == 0) return false;
+  Eigen::VectorXd grad = Eigen::VectorXd::Zero(problem.num_params);
+  point.gain.AccumulateGradient(v.dK, grad);
+  double sensitivity = 0.0;
+  for (int i = 0; i < problem.num_params; ++i) {
+    sensitivity += std::abs(grad[i]) * std::max(std::abs(x[i]), problem.start_scale[i]);
+  }
+  return sensitivity <= kImmovableTolerance * std::max(1.0, v.value);
+}
+
+// The lexicographic stages of tuner.h, from result.x (stage 1's point).
+void RunLexicographicStages(const TuningProblem& problem, const TunerOptions& options,
+                            std::mutex& progress_mutex, TunerResult& result) {
+  const double tol = options.lexicographic_active_tolerance;
+  TuningProblem staged = problem;
+  for (auto& point : staged.points) {
+    point.held_bounds.assign(point.goals.size(), std::nan(""));
+  }
+  bool any_soft = false;
+  for (const auto& point : problem.points) {
+    for (const auto& g : point.goals) any_soft = any_soft || !g.requirement().hard;
+  }
+  if (!any_soft) return;  // hard goals playing the soft role: nothing to order
+  bool hold_all = false;  // set when holding the pinned pairs alone did not help
+  for (int stage = 2; stage <= 1 + options.lexicographic_stages; ++stage) {
+    const CertifiedValues current = Certify(staged, result.x);
+    const double t = current.worst_free;
+    if (!current.stable || current.worst_hard > 1.0 || !std::isfinite(t) || !(t > 0.0)) return;
+    // Hold the active free soft pairs below t: those that no parameter moves if there are
+    // any (they pin t; the other active pairs can still go down), else all of them (an
+    // equalised optimum: lowering one raises another).
+    std::vector<std::pair<std::size_t, std::size_t>> active, pinned;
+    for (std::size_t p = 0; p < staged.points.size(); ++p) {
+      const auto& point = staged.points[p];
+      for (std::size_t g = 0; g < point.goals.size(); ++g) {
+        if (point.goals[g].requirement().hard || point.IsHeld(g)) continue;
+        if (current.values[p][g] >= t * (1.0 - tol)) {
+          active.emplace_back(p, g);
+          if (Immovable(staged, point, g, result.x)) pinned.emplace_back(p, g);
+        }
+      }
+    }
+    const bool pinned_only = !hold_all && !pinned.empty();
+    for (const auto& [p, g] : pinned_only ? pinned : active) staged.points[p].held_bounds[g] = t;
+    int held = 0, free = 0;
+    for (const auto& point : staged.points) {
+      for (std::size_t g = 0; g < point.goals.size(); ++g) {
+        if (point.goals[g].requirement().hard) continue;
+        if (point.IsHeld(g)) ++held; else ++free;
+      }
+    }
+    if (free == 0) return;
+    const CertifiedValues before = Certify(staged, result.x);
+    StageResult sr;
+    sr.stage = stage;
+    sr.held = held;
+    sr.worst_free_before = before.worst_free;
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      options.progress(fmt::format("  stage {}: {} goal values held (the worst at <= {}), "
+                                   "minimising the other {} (worst now {})", stage, held, Value(t), free,
+                                   Value(before.worst_free)));
+    }
+    TunerOptions one = options;
+    const StartResult r =
+        RunStart(staged, stage, fmt::format("stage {}", stage), result.x, one, progress_mutex);
+    sr.evaluations = r.evaluations;
+    sr.accepted = r.certified.stable && r.certified.worst_hard <= 1.0 &&
+                  r.certified.held_excess <= options.grid_tolerance &&
+                  r.certified.worst_free < before.worst_free;
+    if (sr.accepted) {
+      result.x = r.x;
+      result.certified = r.certified;
+      sr.worst_free = r.certified.worst_free;
+    } else {
+      result.certified = before;
+      sr.worst_free = before.worst_free;
+    }
+    sr.x = result.x;
+    sr.certified = result.certified;
+    result.stages.push_back(sr);
+    const bool improved = sr.accepted && sr.worst_free <= before.worst_free * (1.0 - tol);
+    if (improved) {
+      hold_all = false;
+    } else if (pinned_only) {
+      hold_all = true;  // the other active pairs block too: hold them all next
+    } else {
+      return;
+    }
+  }
+}
+
+}  // namespace
 
 TunerResult Tune(const TuningProblem& problem, const TunerOptions& options) {
   if (problem.num_params < 0 || problem.initial.size() != problem.num_params ||
@@ -143,8 +263,9 @@ TunerResult Tune(const TuningProblem& problem, const TunerOptions& options) {
   result.starts.resize(starts.size());
   std::mutex progress_mutex;
   ParallelFor(static_cast<int>(starts.size()), options.threads, [&](int s) {
-    result.starts[static_cast<std::size_t>(s)] =
-        RunStart(problem, s, starts[static_cast<std::size_t>(s)], options, progress_mutex);
+    result.starts[static_cast<std::size_t>(s)] = RunStart(
+        problem, s, fmt::format("start {}", s), starts[static_cast<std::size_t>(s)], options,
+        progress_mutex);
   });
   int best = 0;
   for (int s = 1; s < static_cast<int>(starts.size()); ++s) {
@@ -156,6 +277,13 @@ TunerResult Tune(const TuningProblem& problem, const TunerOptions& options) {
   result.best_start = best;
   result.x = result.starts[static_cast<std::size_t>(best)].x;
   result.certified = result.starts[static_cast<std::size_t>(best)].certified;
+  StageResult first;
+  first.x = result.x;
+  first.certified = result.certified;
+  first.worst_free_before = first.worst_free = result.certified.worst_free;
+  for (const StartResult& s : result.starts) first.evaluations += s.evaluations;
+  result.stages.push_back(first);
+  RunLexicographicStages(problem, options, progress_mutex, result);
   result.feasible = result.certified.stable && result.certified.worst_hard <= 1.0;
   return result;
 }

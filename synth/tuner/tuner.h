@@ -16,6 +16,24 @@
 //  keep the best start by: stable at every point, then hard goals <= 1, then the smallest
 //  certified worst soft value; ties go to the lower start index.
 //
+// Lexicographic stages (beyond systune; lexicographic_stages > 0). The min-max optimum only
+// says how good the worst goal can be; when that goal is pinned by something no parameter
+// moves (e.g. a model whose gain is fixed), every other goal only has to stay below it, and
+// the optimum found says nothing about them. So, after the stage above (stage 1), repeat:
+//   with t the certified worst free soft value of the current point, take the free soft
+//   (goal, point) pairs within lexicographic_active_tolerance of t (the active ones); hold
+//   below t (a constraint: TuningPoint::held_bounds) those of them that no parameter moves
+//   (gradient zero to 1e-8 relative: they pin t), or all of them if none is pinned (an
+//   equalised optimum, or when holding the pinned ones alone did not improve the last
+//   stage); and minimise the worst of the remaining free soft pairs from
+//   the current point (one start, the refinement rounds above, held goals refined like hard
+//   ones); accept the result if it is stable, meets the hard goals, keeps every held pair
+//   within grid_tolerance of its bound and lowers the free worst value;
+// until no free pair is left, a stage that held every active pair improves the free worst
+// value by less than lexicographic_active_tolerance (relative), or lexicographic_stages
+// stages have run.
+// The worst value of stage 1 is never given up (it is held), so the final point is a
+// lexicographic min-max point of the sorted goal values as far as the stages go.
 // Starts run in parallel (std::thread), each on its own copy of the problem; since every start
 // is computed independently and the choice among them is ordered, the result is the same
 // for any thread count, and the same bytes for the same input and seed.
@@ -35,6 +53,8 @@ struct TunerOptions {
   std::uint64_t seed = 1;
   int threads = 0;                 // 0: std::thread::hardware_concurrency()
   InnerOptions inner;
+  int lexicographic_stages = 4;    // stages after the first (0: plain min-max, as systune)
+  double lexicographic_active_tolerance = 1e-3;  // relative: "active" pairs and "improved"
   double grid_tolerance = 1e-4;    // relative agreement of grid and certified values
   int max_refinements = 8;
   // The pointwise epigraph (epigraph.h): one constraint per grid frequency. Better minimax
@@ -53,7 +73,9 @@ struct CertifiedValues {
   // values[p][g]: goal g at point p, exact.
   std::vector<std::vector<double>> values;
   std::vector<double> abscissa;  // spectral abscissa at each point
-  double worst_soft = 0.0;
+  double worst_soft = 0.0;       // over all soft goals, held ones included
+  double worst_free = 0.0;       // over the soft goals that are not held (the objective)
+  double held_excess = 0.0;      // max over held goals of f / b - 1 (0 if none is held)
   double worst_hard = 0.0;       // 0 without hard goals
   bool stable = true;            // every point's abscissa < -min_decay
 };
@@ -68,15 +90,27 @@ struct StartResult {
   std::string status;
 };
 
+struct StageResult {
+  int stage = 1;                 // 1: the min-max stage
+  int held = 0;                  // (goal, point) pairs held below their bound
+  double worst_free_before = 0.0;  // objective of this stage at its start point
+  double worst_free = 0.0;         // ... and at its result
+  bool accepted = true;
+  int evaluations = 0;
+  Eigen::VectorXd x;             // the point after this stage (the previous one if rejected)
+  CertifiedValues certified;     // certified at x, with this stage's held bounds
+};
+
 struct TunerResult {
   Eigen::VectorXd x;             // the best start's parameters
   CertifiedValues certified;
   int best_start = 0;
   std::vector<StartResult> starts;
+  std::vector<StageResult> stages;  // stage 1 (the best start), then the lexicographic stages
   bool feasible = false;         // stable and hard goals <= 1
 };
 
-// Certified values of every goal at x (exact norms; no gradients).
+// Certified values of every goal at x (exact norms; no gradients); held bounds as in `problem`.
 CertifiedValues Certify(const TuningProblem& problem, const Eigen::VectorXd& x);
 
 TunerResult Tune(const TuningProblem& problem, const TunerOptions& options);

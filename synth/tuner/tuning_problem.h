@@ -1,8 +1,10 @@
 #pragma once
 // A structured multi-model tuning problem, as systune poses it (and nothing more specific):
 //
-//   minimise   max_{p, g soft} f_{p,g}(x)
+//   minimise   max_{p, g soft, not held} f_{p,g}(x)
 //   subject to f_{p,h}(x) <= 1              for every hard goal h at every point p
+//              f_{p,g}(x) <= b_{p,g}        for every held soft goal (a lexicographic stage
+//                                           of the tuner, tuner.h; none in a user's problem)
 //              max Re eig(A_cl,p(x)) <= -MinDecay   at every design point p
 //              lower <= x <= upper
 //
@@ -23,6 +25,13 @@ struct TuningPoint {
   control::AffineGain gain;
   goals::GoalPlant stability_plant;  // whose closed-loop state matrix must be stable
   double label = 0.0;                // e.g. the fault level gamma (for progress and reports)
+  // Per goal: NaN (or an empty vector) = the goal plays its requirement's role; a finite b =
+  // a soft goal held below b (a constraint, no longer in the objective).
+  std::vector<double> held_bounds;
+
+  bool IsHeld(std::size_t goal) const {
+    return goal < held_bounds.size() && held_bounds[goal] == held_bounds[goal];
+  }
 };
 
 struct TuningProblem {

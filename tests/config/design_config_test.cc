@@ -58,6 +58,14 @@ TEST(DesignConfig, NominalPolesGiveThePapersGains) {
   for (int i = 0; i < 5; ++i) EXPECT_NEAR(k[i], printed[i], 0.05) << i;
 }
 
+TEST(DesignConfig, LexicographicStages) {
+  EXPECT_EQ(LoadDesignConfig(kRoot + "/models/hexa.yaml").lexicographic_stages, 4);
+  const std::string text = std::string("name: t\nrequirements: ") + kRoot +
+                           "/requirements/medium_multicopter.yaml\nsynthesis: {lexicographic_stages: 0}\n"
+                           "design_gammas: [0, 0.4]\nloops:\n  - {name: z, degree: 1}\n";
+  EXPECT_EQ(LoadDesignConfigString(text, "t.yaml").lexicographic_stages, 0);
+}
+
 TEST(DesignConfig, BadInputs) {
   EXPECT_EQ(LoadError(std::string(kHead) + "design_gammas: [0, 1]\nloops:\n  - {name: z, degree: 1}\n"),
             "c.yaml:3: design_gammas[1]: gamma must be in [0, 1) (value: '1')");

@@ -69,6 +69,62 @@ TEST(Tuner, FindsTheKnownOptimumOfTwoCompetingGoals) {
   }
 }
 
+// CompetingGoals(c) plus a second model whose gain is fixed at k = 1 (no parameter reaches it):
+// its goal ||d -> y|| = 1/k = 1 pins the min-max value at 1, so any x in [1, 1/c] is a min-max
+// optimum. The lexicographic stages must then drive the movable model to its own optimum
+// k = 1/sqrt(c), value sqrt(c), and keep the pinned value.
+TuningProblem PinnedPlusCompeting(double c) {
+  TuningProblem p = CompetingGoals(c);
+  TuningPoint pinned = p.points[0];
+  pinned.goals.erase(pinned.goals.begin() + 1);  // d -> y only
+  pinned.gain.K0 = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  pinned.gain.terms.clear();
+  pinned.label = 1.0;
+  p.points.insert(p.points.begin(), std::move(pinned));
+  return p;
+}
+
+TEST(Tuner, LexicographicStagesDriveTheMovableGoalsBelowAPinnedWorst) {
+  const double c = 0.04;
+  TunerOptions o;
+  o.random_starts = 0;
+  o.threads = 1;
+  o.grid_tolerance = 1e-9;
+  o.lexicographic_stages = 0;
+  const TunerResult plain = Tune(PinnedPlusCompeting(c), o);
+  EXPECT_NEAR(plain.certified.worst_soft, 1.0, 1e-9);
+  ASSERT_EQ(plain.stages.size(), 1u);
+  // Plain min-max stops as soon as the movable goals are below the pinned 1.
+  EXPECT_GT(std::max(plain.certified.values[1][0], plain.certified.values[1][1]), 0.5);
+
+  o.lexicographic_stages = 2;
+  const TunerResult lex = Tune(PinnedPlusCompeting(c), o);
+  EXPECT_TRUE(lex.feasible);
+  EXPECT_NEAR(lex.certified.worst_soft, 1.0, 1e-9);      // the pinned worst is kept
+  EXPECT_NEAR(lex.certified.values[0][0], 1.0, 1e-12);   // ... and it cannot move
+  EXPECT_NEAR(lex.x[0], 1.0 / std::sqrt(c), kOptimumTol * 10 / std::sqrt(c));
+  EXPECT_NEAR(lex.certified.values[1][0], std::sqrt(c), kOptimumTol * std::sqrt(c));
+  EXPECT_NEAR(lex.certified.values[1][1], std::sqrt(c), kOptimumTol * std::sqrt(c));
+  EXPECT_NEAR(lex.certified.worst_free, std::sqrt(c), kOptimumTol * std::sqrt(c));
+  ASSERT_GE(lex.stages.size(), 2u);
+  EXPECT_EQ(lex.stages[1].held, 1);  // the pinned model's goal
+  EXPECT_TRUE(lex.stages[1].accepted);
+  EXPECT_NEAR(lex.stages[1].worst_free, std::sqrt(c), kOptimumTol * std::sqrt(c));
+  // Stage 3 holds both equalised goals of the movable model: nothing is left free.
+  EXPECT_EQ(lex.stages.size(), 2u);
+}
+
+TEST(Tuner, LexicographicStagesLeaveAnEqualisedOptimumAlone) {
+  // One model, both goals active at the min-max optimum: both are held, nothing is free, the
+  // result is stage 1's.
+  TunerOptions o;
+  o.random_starts = 1;
+  o.threads = 1;
+  const TunerResult r = Tune(CompetingGoals(0.25), o);
+  EXPECT_EQ(r.stages.size(), 1u);
+  EXPECT_NEAR(r.certified.worst_soft, 0.5, 1e-4);
+}
+
 TEST(Tuner, HardGoalIsRespected) {
   // Make f2 hard with c = 0.25: f2 = 0.25 k <= 1 allows k <= 4, and f1 = 1/k is the only
   // soft goal: the optimum is k = 4, f1 = 0.25, on the hard constraint.
