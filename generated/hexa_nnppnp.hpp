@@ -2,7 +2,7 @@
 //
 // The airframe header of config 'hexa_nnppnp' for the ftc runtime: the shape of
 // runtime/include/ftc/airframe_contract.h. Resolved-input SHA-256:
-//   6b5a584a6d2c243145b94b30261066c867aa513b17be955af8b972624201fb94
+//   a20c9420379445418c16b688fee2c6bdbc02c2211eae6473022466be3376ffe6
 // No timestamp: the same input gives the same bytes. Numbers are shortest round-trip.
 #pragma once
 
@@ -11,7 +11,7 @@ namespace hexa_nnppnp {
 
 struct Airframe {
   static constexpr char kName[] = "hexa_nnppnp";
-  static constexpr char kSourceHash[] = "6b5a584a6d2c243145b94b30261066c867aa513b17be955af8b972624201fb94";
+  static constexpr char kSourceHash[] = "a20c9420379445418c16b688fee2c6bdbc02c2211eae6473022466be3376ffe6";
   // --- rigid body (eqs. 6-7: Upsilon_0 = diag(kMass, kInertia)) ---
   static constexpr int kNumRotors = 6;
   static constexpr double kMass = 1.56779;  // kg
@@ -109,23 +109,23 @@ struct Airframe {
   static constexpr int kXPitchDegree = 2;  // columns: Kx Kxdot Ktheta Kq Kix, scheduled by gamma_M
   static constexpr double kXPitchGains[kXPitchDegree + 1][5] = {
       {30.009441896024256, 17.714475025484106, 56.2599999999998, 9.899999999999974, 24.45084734964305},
-      {-3.174491792158125, 5.8880836766959455, 41.661589258069014, 12.032802623365436, -11.11525331999595},
-      {7.492693076946734, 15.481081789211036, 59.765485994024885, 22.602255948892594, -7.175396860013248},
+      {110.62265877121523, 75.79860784589067, 255.3623465287871, 46.94003128268718, 61.622873897844926},
+      {102.54977686926155, 50.99076686345312, 133.62682050565385, 15.417493876957193, 103.77022563283244},
   };
   static constexpr int kYRollDegree = 1;  // columns: Ky Kydot Kphi Kp Kiy, scheduled by gamma_L
   static constexpr double kYRollGains[kYRollDegree + 1][5] = {
       {-27.6, -15.4, 51.0, 9.3, -21.4},
-      {-0.8336942263904193, -17.40407636005285, 83.55933280613827, 31.86795022279931, 15.34950815302414},
+      {-278.0998429906906, -170.59643610134472, 500.3153209516668, 73.42838103812525, -199.0624347253372},
   };
   static constexpr int kZDegree = 1;  // columns: Kz Kzdot Kiz, scheduled by gamma_T
   static constexpr double kZGains[kZDegree + 1][3] = {
       {9.6, 4.4, 8.0},
-      {15.387557589918172, 13.970936997128367, 4.005419825944405},
+      {118.52150941461646, 45.10859742144244, 93.00665654952677},
   };
   static constexpr int kPsiDegree = 1;  // columns: Kpsi Kr Kipsi, scheduled by gamma_N
   static constexpr double kPsiGains[kPsiDegree + 1][3] = {
       {5.1, 3.2, 3.2},
-      {94.23842287112177, 53.42308683895036, 45.2168872685499},
+      {228.4984445090694, 81.09008845286397, 178.19151514118036},
   };
   // --- MRAC adaptation (eq. 23 corrected, mrac.h): diag(Gamma), projection bound ---
   static constexpr double kMracGamma[4] = {10.0, 1.0, 1.0, 10.0};
