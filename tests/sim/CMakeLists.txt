@@ -8,3 +8,7 @@ add_dependencies(sim_test ftcsim)
 
 # The figures of a run (sim/run_plots.h): content against the log, and the PNG/SVG files.
 ftc_add_test(sim_plots_test SOURCES run_plots_test.cc LIBS ftc::sim)
+
+# Flight as the judge: each committed tuned header against the paper's gains on the
+# verification fault set (sim/fault_set.h), one ctest per airframe (about 1 s each).
+ftc_add_test(sim_flight_acceptance_test SOURCES flight_acceptance_test.cc LIBS ftc::sim)
