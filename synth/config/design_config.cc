@@ -160,7 +160,7 @@ DesignConfig LoadDesignConfigString(const std::string& text, const std::string& 
 DesignConfig ParseDesignConfig(const io::Node& root) {
   const std::string& path = root.file();
   root.ExpectOnlyKeys({"name", "description", "requirements", "gravity", "command_filter_tau",
-                       "design_gammas", "table_gammas", "loops", "airframe", "synthesis",
+                       "motor_tau", "design_gammas", "table_gammas", "loops", "airframe", "synthesis",
                        "output"});
   DesignConfig c;
   c.file = path;
@@ -184,6 +184,11 @@ DesignConfig ParseDesignConfig(const io::Node& root) {
     c.command_filter_tau = t->AsNonNegativeDouble();
     // Section 3.4 uses 0.01 s; a filter slower than 1 s is no actuator model.
     if (c.command_filter_tau > 1.0) t->Fail("command_filter_tau must be at most 1 s");
+  }
+  if (const auto t = root.Optional("motor_tau")) {
+    c.motor_tau = t->AsNonNegativeDouble();
+    // The rotor speed lag (RotorS: 0.0125 s); slower than 1 s is no motor.
+    if (c.motor_tau > 1.0) t->Fail("motor_tau must be at most 1 s");
   }
   c.design_gammas = GammaList(root["design_gammas"], false);
   c.table_gammas = {0.0, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1.0};

@@ -70,22 +70,30 @@ lti::Interconnection BuildLoopModel(LoopKind kind, double gamma, const LoopModel
   if (!(options.command_filter_tau >= 0.0)) {
     throw std::invalid_argument("BuildLoopModel: command filter time constant must be >= 0");
   }
+  if (!(options.motor_tau >= 0.0)) {
+    throw std::invalid_argument("BuildLoopModel: motor time constant must be >= 0");
+  }
   const int n = LoopStateCount(kind);
   const auto I1 = Eigen::MatrixXd::Identity(1, 1);
   std::vector<lti::Block> blocks;
   blocks.push_back(lti::GainBlock("plant_input", I1, {kControlSignal}, {"u"}));
   blocks.push_back(lti::SumBlock("u_d = u + d"));
-  if (options.command_filter_tau > 0.0) {
-    const double a = 1.0 / options.command_filter_tau;
-    blocks.push_back(lti::MakeBlock(
-        "command_filter",
-        lti::StateSpace::Make(Eigen::MatrixXd::Constant(1, 1, -a), Eigen::MatrixXd::Constant(1, 1, a),
-                              I1, Eigen::MatrixXd::Zero(1, 1)),
-        {"u_d"}, {"u_f"}));
-  } else {
-    blocks.push_back(lti::GainBlock("command_filter", I1, {"u_d"}, {"u_f"}));
-  }
-  blocks.push_back(lti::GainBlock("fault", Eigen::MatrixXd::Constant(1, 1, 1.0 - gamma), {"u_f"},
+  // A first-order lag 1/(tau s + 1) from `in` to `out`, or the identity for tau = 0.
+  auto lag = [&](const char* name, double tau, const char* in, const char* out) {
+    if (tau > 0.0) {
+      const double a = 1.0 / tau;
+      blocks.push_back(lti::MakeBlock(
+          name,
+          lti::StateSpace::Make(Eigen::MatrixXd::Constant(1, 1, -a), Eigen::MatrixXd::Constant(1, 1, a),
+                                I1, Eigen::MatrixXd::Zero(1, 1)),
+          {in}, {out}));
+    } else {
+      blocks.push_back(lti::GainBlock(name, I1, {in}, {out}));
+    }
+  };
+  lag("command_filter", options.command_filter_tau, "u_d", "u_f");
+  lag("motor", options.motor_tau, "u_f", "u_m");
+  blocks.push_back(lti::GainBlock("fault", Eigen::MatrixXd::Constant(1, 1, 1.0 - gamma), {"u_m"},
                                   {"u_p"}));
   blocks.push_back(lti::MakeBlock("plant", LoopPlant(kind, options.gravity), {"u_p"}, {"xs"}));
   Eigen::MatrixXd pick_y = Eigen::MatrixXd::Zero(1, n);

@@ -14,7 +14,9 @@
 //   "u_d" = "u" + "d"            (disturbance at the actuator input)
 //   "u_f" = filter("u_d")        (optional first-order command filter 1/(tau s + 1),
 //                                  tau = 0.01 s in the paper, section 3.4; identity when off)
-//   plant input = (1 - gamma) "u_f"   ->  states "xs(1..n)",  "y" = xs(1)
+//   "u_m" = motor("u_f")         (optional first-order motor lag 1/(tau_m s + 1): the rotors'
+//                                  speed lag seen by the virtual input; identity when off)
+//   plant input = (1 - gamma) "u_m"   ->  states "xs(1..n)",  "y" = xs(1)
 //   "y_m" = "y" + "n"            (measurement noise on the regulated output)
 //   "e" = "r" - "y_m" - "n_e",  "e_I" = integral of "e"   (the integral state, section 3.1;
 //                                 "n_e" is noise on the tracking-error measurement only:
@@ -40,6 +42,8 @@ enum class LoopKind { kXPitch, kYRoll, kZ, kPsi };
 struct LoopModelOptions {
   double gravity = 9.81;
   double command_filter_tau = 0.0;  // seconds; 0 = no filter
+  double motor_tau = 0.0;           // seconds; 0 = no motor lag (the rotor speed lag, as a
+                                    // first-order lag 1/(tau s + 1) of the virtual input)
 };
 
 // "x_pitch", "y_roll", "z", "psi".

@@ -64,6 +64,10 @@ TEST(DesignConfig, LexicographicStages) {
                            "/requirements/medium_multicopter.yaml\nsynthesis: {lexicographic_stages: 0}\n"
                            "design_gammas: [0, 0.4]\nloops:\n  - {name: z, degree: 1}\n";
   EXPECT_EQ(LoadDesignConfigString(text, "t.yaml").lexicographic_stages, 0);
+  const DesignConfig lag = LoadDesignConfigString(text + "command_filter_tau: 0.01\nmotor_tau: 0.0125\n", "t.yaml");
+  EXPECT_EQ(lag.motor_tau, 0.0125);
+  EXPECT_EQ(lag.ModelOptions().motor_tau, 0.0125);
+  EXPECT_EQ(lag.ModelOptions().command_filter_tau, 0.01);
 }
 
 TEST(DesignConfig, BadInputs) {

@@ -63,21 +63,31 @@ Comparison Compare(const std::string& tuned, const std::string& paper) {
   return c;
 }
 
-class FlightAcceptance : public ::testing::TestWithParam<const char*> {};
+struct Case {
+  const char* tuned;
+  const char* paper;
+  double bound;  // on the ratio of mean maximum errors, tuned / paper
+};
+
+class FlightAcceptance : public ::testing::TestWithParam<Case> {};
 
 TEST_P(FlightAcceptance, TunedGainsFlyAtLeastAsWellAsThePapers) {
-  const std::string name = GetParam();
-  const Comparison c = Compare(name, "paper_" + name);
+  const Case k = GetParam();
+  const Comparison c = Compare(k.tuned, k.paper);
   ASSERT_GE(c.faults, 29);
   EXPECT_EQ(c.lost, 0) << "faults the paper's gains survive and the tuned ones do not";
   EXPECT_GE(c.tuned_survived, c.paper_survived);
-  // Bound on the ratio of mean maximum errors: 1 (no worse), 0.9 on the paper's hexacopter.
-  const double bound = name == "hexa" ? 0.9 : 1.0;
-  EXPECT_LE(c.tuned_mean_max_error, bound * c.paper_mean_max_error);
+  EXPECT_LE(c.tuned_mean_max_error, k.bound * c.paper_mean_max_error);
 }
 
+// No worse than the paper's gains everywhere, 0.9 times theirs on the paper's hexacopter.
 INSTANTIATE_TEST_SUITE_P(Airframes, FlightAcceptance,
-                         ::testing::Values("hexa", "hexa_nnppnp", "quad", "quad_x", "octo"));
+                         ::testing::Values(Case{"hexa", "paper_hexa", 0.9},
+                                           Case{"hexa_nnppnp", "paper_hexa_nnppnp", 1.0},
+                                           Case{"quad", "paper_quad", 1.0},
+                                           Case{"quad_x", "paper_quad_x", 1.0},
+                                           Case{"octo", "paper_octo", 1.0}),
+                         [](const auto& info) { return std::string(info.param.tuned); });
 
 }  // namespace
 }  // namespace ftc::sim
