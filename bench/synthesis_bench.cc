@@ -22,6 +22,7 @@ void BM_PaperSynthesis(benchmark::State& state) {
   ftc::tuner::TunerOptions options;
   options.random_starts = config.starts;
   options.seed = config.seed;
+  options.lexicographic_stages = config.lexicographic_stages;
   double worst = 0.0;
   for (auto _ : state) {
     const ftc::design::SynthesisResult r = ftc::design::Synthesize(config, options);
@@ -33,6 +34,33 @@ void BM_PaperSynthesis(benchmark::State& state) {
   state.counters["worst_soft"] = worst;
 }
 BENCHMARK(BM_PaperSynthesis)->Arg(17)->Arg(33)->Arg(65)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The cost of the lexicographic stages (synth/tuner/tuner.h): the paper's problem (17 models)
+// with 0 (plain min-max, as systune), 1, 2 and 4 stages after the min-max one.
+void BM_PaperSynthesisStages(benchmark::State& state) {
+  const ftc::config::DesignConfig config = ftc::config::LoadDesignConfig(kConfig);
+  ftc::tuner::TunerOptions options;
+  options.random_starts = config.starts;
+  options.seed = config.seed;
+  options.lexicographic_stages = static_cast<int>(state.range(0));
+  double worst_x_pitch_after_first = 0.0;
+  int evaluations = 0;
+  for (auto _ : state) {
+    const ftc::design::SynthesisResult r = ftc::design::Synthesize(config, options);
+    evaluations = 0;
+    for (const auto& l : r.loops) {
+      for (const auto& s : l.result.stages) evaluations += s.evaluations;
+    }
+    // The worst free goal of x-pitch once the pinned gamma = 0 value is held.
+    const auto& st = r.loops.front().result.stages;
+    worst_x_pitch_after_first = st.back().worst_free;
+    benchmark::DoNotOptimize(r.schedule.loops.data());
+  }
+  state.counters["stages"] = static_cast<double>(state.range(0));
+  state.counters["evaluations"] = evaluations;
+  state.counters["x_pitch_worst_free"] = worst_x_pitch_after_first;
+}
+BENCHMARK(BM_PaperSynthesisStages)->Arg(0)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // One loop (x-pitch) with a denser or sparser starting grid.
 void BM_XPitchGrid(benchmark::State& state) {
