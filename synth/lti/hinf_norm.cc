@@ -19,8 +19,17 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Relative width below which the imaginary-axis test of step 3 accepts an eigenvalue.
-constexpr double kImaginaryRelTol = 1e-6;
+// The imaginary-axis test of step 3. An eigenvalue j w of the exact H(gamma) is computed with
+// a real part of about eps |H| kappa(lambda), and its condition number kappa grows with the
+// non-normality of H and without bound near a tangency (a local peak of sigma_max at height
+// gamma, where two crossings meet). A test of width 1e-6 |lambda| + 100 eps |H|_1 rejected a
+// crossing computed with Re = 2.4e-6 at |lambda| = 0.65 (|H|_1 = 6.5e7), and with it the
+// interval of the highest peak: the norm came out 0.29 % low (tests/lti/hinf_stress_test.cc,
+// "MissedPeakRegression"). A missed candidate can lose an interval, a spurious one costs one
+// evaluation of sigma_max, so every eigenvalue within the sector |Re| <= kCandidateSector |lambda|
+// of the axis (or within the absolute 100 eps |H|_1) is a candidate; an eigenvalue truly off
+// the axis there only splits an interval, whose midpoints are still evaluated.
+constexpr double kCandidateSector = 1e-2;
 // Brent's stopping tolerance, relative in w: for a resonance of damping zeta the peak value
 // errs by about (kBrentRelTol / zeta)^2 relative, 1e-14 at zeta = 1e-4.
 constexpr double kBrentRelTol = 1e-11;
@@ -398,7 +407,7 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
       SquaredHamiltonianEigenvalues(F, low_rank, work_matrix, schur_h, eig, norm1);
       for (const auto& mu : eig) {
         if (mu.imag() < 0.0 || mu.real() >= 0.0) continue;
-        if (std::abs(mu.imag()) <= 2.0 * kImaginaryRelTol * std::abs(mu) + 100.0 * kEps * norm1) {
+        if (std::abs(mu.imag()) <= 2.0 * kCandidateSector * std::abs(mu) + 100.0 * kEps * norm1) {
           cand.push_back(std::sqrt(-mu.real()));
         }
       }
@@ -406,7 +415,7 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
       HamiltonianEigenvaluesDense(F, G, Q, work_matrix, schur_h, eig, norm1);
       for (const auto& l : eig) {
         if (l.imag() <= 0.0) continue;
-        if (std::abs(l.real()) <= kImaginaryRelTol * std::abs(l) + 100.0 * kEps * norm1) {
+        if (std::abs(l.real()) <= kCandidateSector * std::abs(l) + 100.0 * kEps * norm1) {
           cand.push_back(l.imag());
         }
       }

@@ -30,8 +30,9 @@
 //   2. gamma = (1 + 2 tol) gamma_lb ([BS]).
 //   3. The eigenvalues (no eigenvectors) of H(gamma), by default through Van Loan's square-
 //      reduced method (see HinfNormOptions); keep those with Im > 0 and
-//      |Re| <= 1e-6 |lambda| + 100 eps |H|_1 as candidates w_i (a generous test: a spurious
-//      candidate only costs one evaluation, a missed one could lose an interval).
+//      |Re| <= 1e-2 |lambda| + 100 eps |H|_1 as candidates w_i (a generous sector: a spurious
+//      candidate only costs one evaluation, a missed one could lose an interval; hinf_norm.cc
+//      says why a narrower test lost a peak).
 //   4. sigma_max(G(jm)) at the midpoints m of consecutive candidates (and of 0 and w_1)
 //      ([BB]). Every value is verified by evaluation, never inferred from eigenvalues.
 //      If none exceeds gamma_lb the iteration stops; otherwise gamma_lb <- the best value,

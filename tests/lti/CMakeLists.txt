@@ -14,3 +14,4 @@ ftc_add_test(lti_margins_test SOURCES margins_test.cc LIBS ftc::lti)
 ftc_add_test(lti_octave_reference_test ONE_CTEST SOURCES octave_reference_test.cc
              LIBS ftc::lti yaml-cpp)
 ftc_add_test(lti_minimal_realization_test SOURCES minimal_realization_test.cc LIBS ftc::lti)
+ftc_add_test(lti_hinf_stress_test SOURCES hinf_stress_test.cc LIBS ftc::lti)
