@@ -80,8 +80,10 @@ int main(int argc, char** argv) {
   sof_cmd->add_option("--seed", sof.seed, "Seed of the random starts (default 1)");
   sof_cmd->add_option("--threads", sof.threads, "Threads (default: all cores)");
   sof_cmd->add_option("--solver", sof.solver, "Inner solver: slsqp (default) or ipopt");
-  bool sof_progress = false;
-  sof_cmd->add_flag("--progress", sof_progress, "Progress lines on stderr");
+  bool sof_quiet = false, sof_progress = false;
+  sof_cmd->add_flag("--quiet", sof_quiet, "No progress lines on stderr");
+  sof_cmd->add_flag("--progress", sof_progress,
+                    "Progress lines on stderr (the default; kept for older scripts)");
 
   try {
     app.parse(argc, argv);
@@ -102,7 +104,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (sof_cmd->parsed()) {
-      sof.quiet = !sof_progress;
+      sof.quiet = sof_quiet;
       const ftc::cli::SofOutcome r = ftc::cli::RunSofCommand(sof);
       std::fputs(r.text.c_str(), stdout);
       return 0;

@@ -90,7 +90,13 @@ SofOutcome RunSofCommand(const SofCommandOptions& o) {
       item["name"] = plant.name;
       item["nx"] = plant.nx();
       item["order"] = o.order;
+      // The exact norm of the returned closed loop lft(P, K), recomputed from the plant and K
+      // outside the tuner (lti::LowerLft, lti::HinfNorm), with the frequency where sigma_max
+      // attains it; tuner_norm is the tuner's own certified value.
       item["norm"] = r.norm;
+      item["peak_frequency"] = r.peak_frequency;
+      item["stable"] = r.stable;
+      item["tuner_norm"] = r.tuner_norm;
       item["seconds"] = r.seconds;
       item["K"] = MatrixJson(r.K);
       if (o.order > 0) {

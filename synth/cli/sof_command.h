@@ -20,7 +20,7 @@ struct SofCommandOptions {
   std::string plant;          // empty: every plant
   int order = 0;
   bool json = false;
-  bool quiet = true;          // progress on stderr when false
+  bool quiet = false;         // no progress lines on stderr when true
   int random_starts = -1;     // < 0: the default of benchmark::SofOptions
   long long seed = -1;        // < 0: the default
   int threads = 0;

@@ -1,0 +1,76 @@
+// `ftcsynth sof` as a user runs it: progress lines by default and --quiet to silence them (the
+// conventions of `ftcsynth --config`), and a JSON whose norm is the exact H-infinity norm of
+// the returned closed loop with the frequency where it is attained (checked here from the plant
+// file and the returned K, outside the tool).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "synth/benchmark/lft_plant.h"
+#include "synth/io/yaml_node.h"
+#include "synth/lti/frequency_response.h"
+#include "synth/lti/hinf_norm.h"
+#include "tests/cli/run_command.h"
+
+namespace {
+
+const std::string kExe = FTCSYNTH_EXE;
+const std::string kPlants = std::string(FTC_SOURCE_DIR) + "/bench/compleib/data/plants.json";
+
+// The second line of the table (the plant's row) with its fifth column (seconds) removed.
+std::string RowWithoutSeconds(const std::string& table) {
+  std::istringstream in(table);
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);
+  std::istringstream fields(line);
+  std::string f, out;
+  for (int i = 0; fields >> f; ++i) {
+    if (i != 4) out += f + " ";
+  }
+  return out;
+}
+
+TEST(SofCli, ProgressByDefaultQuietSilences) {
+  const auto loud = ftc::testing::RunCommand(kExe + " sof --plants " + kPlants + " --plant NN2");
+  EXPECT_EQ(loud.status, 0) << loud.err;
+  EXPECT_NE(loud.err.find("round 0"), std::string::npos) << loud.err;
+  const auto quiet =
+      ftc::testing::RunCommand(kExe + " sof --plants " + kPlants + " --plant NN2 --quiet");
+  EXPECT_EQ(quiet.status, 0);
+  EXPECT_EQ(quiet.err, "");
+  // The same (seeded) result: the plant's row agrees but for its seconds column.
+  EXPECT_EQ(RowWithoutSeconds(quiet.out), RowWithoutSeconds(loud.out));
+  EXPECT_NE(RowWithoutSeconds(loud.out).find("NN2"), std::string::npos) << loud.out;
+}
+
+TEST(SofCli, JsonNormIsTheAttainedExactNormOfTheReturnedClosedLoop) {
+  const auto r = ftc::testing::RunCommand(kExe + " sof --plants " + kPlants +
+                                          " --plant HE1 --json --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const ftc::io::Node root = ftc::io::Node::LoadString(r.out, "sof.json");
+  ASSERT_TRUE(root.IsSequence());
+  const ftc::io::Node item = root.At(0);
+  const double norm = item["norm"].AsDouble();
+  const double w = item["peak_frequency"].AsDouble();
+  EXPECT_TRUE(item["stable"].AsBool());
+  const ftc::io::Node k = item["K"];
+  Eigen::MatrixXd K(k.size(), k.At(0).size());
+  for (std::size_t i = 0; i < k.size(); ++i)
+    for (std::size_t j = 0; j < k.At(i).size(); ++j) K(i, j) = k.At(i).At(j).AsDouble();
+  ftc::benchmark::LftPlant plant;
+  for (auto& p : ftc::benchmark::LoadPlantsFile(kPlants)) {
+    if (p.name == "HE1") plant = p;
+  }
+  const ftc::lti::StateSpace cl = plant.CloseLoop(K);
+  // Recomputed here: the same exact norm (1e-9 relative: JSON prints shortest round-trip
+  // doubles, so K is the tool's K exactly) and sigma_max at the peak frequency equals it.
+  const ftc::lti::HinfNormResult h = ftc::lti::HinfNorm(cl);
+  EXPECT_NEAR(h.norm, norm, 1e-9 * norm);
+  EXPECT_NEAR(ftc::lti::FrequencyResponse(cl).MaxSingularValue(w), norm, 1e-9 * norm);
+  EXPECT_GE(item["tuner_norm"].AsDouble(), 0.0);
+}
+
+}  // namespace
