@@ -1,6 +1,7 @@
 #include "sim/fault_set.h"
 
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace ftc::sim {
@@ -108,6 +109,50 @@ std::vector<FaultSetRun> FlyFaultSet(const std::vector<Scenario>& scenarios) {
   out.reserve(scenarios.size());
   for (const Scenario& s : scenarios) out.push_back({s.name, RunScenario(s, opt).metrics});
   return out;
+}
+
+std::vector<FaultSetRun> FlyFaultSet(const std::vector<Scenario>& scenarios,
+                                     const AirframeValues& values) {
+  RunOptions opt;
+  opt.keep_log = false;
+  std::vector<FaultSetRun> out;
+  out.reserve(scenarios.size());
+  for (const Scenario& s : scenarios) out.push_back({s.name, RunScenario(s, values, opt).metrics});
+  return out;
+}
+
+FaultSetComparison CompareFaultSets(const std::vector<FaultSetRun>& design,
+                                    const std::vector<FaultSetRun>& reference) {
+  if (design.size() != reference.size()) {
+    throw std::invalid_argument("CompareFaultSets: " + std::to_string(design.size()) + " and " +
+                                std::to_string(reference.size()) + " flights");
+  }
+  FaultSetComparison c;
+  c.faults = static_cast<int>(design.size());
+  int both = 0;
+  for (std::size_t i = 0; i < design.size(); ++i) {
+    if (design[i].name != reference[i].name) {
+      throw std::invalid_argument("CompareFaultSets: flight " + std::to_string(i) + " is " +
+                                  design[i].name + " and " + reference[i].name);
+    }
+    const Metrics& m = design[i].metrics;
+    const Metrics& p = reference[i].metrics;
+    c.design_survived += !m.crashed;
+    c.reference_survived += !p.crashed;
+    if (p.crashed) continue;
+    if (m.crashed) ++c.lost;
+    c.design_mean_max_error_m += m.max_position_error_m;
+    c.reference_mean_max_error_m += p.max_position_error_m;
+    ++both;
+  }
+  if (both > 0) {
+    c.design_mean_max_error_m /= both;
+    c.reference_mean_max_error_m /= both;
+    c.ratio = c.design_mean_max_error_m / c.reference_mean_max_error_m;
+  } else {
+    c.ratio = std::numeric_limits<double>::quiet_NaN();
+  }
+  return c;
 }
 
 }  // namespace ftc::sim

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/airframe_values.h"
 #include "sim/run.h"
 #include "sim/scenario.h"
 
@@ -32,5 +33,25 @@ struct FaultSetRun {
 
 /// Flies every scenario in order (about 7 ms of CPU each); results in the order of `scenarios`.
 std::vector<FaultSetRun> FlyFaultSet(const std::vector<Scenario>& scenarios);
+/// The same with the airframe values `values` instead of the scenarios' registry airframe.
+std::vector<FaultSetRun> FlyFaultSet(const std::vector<Scenario>& scenarios,
+                                     const AirframeValues& values);
+
+/// A design's fault-set flights beside a reference design's (the same scenarios, in order).
+/// The means are over the faults the reference survives; ratio = design / reference mean (NaN
+/// when the reference survives none).
+struct FaultSetComparison {
+  int faults = 0;
+  int design_survived = 0;
+  int reference_survived = 0;
+  int lost = 0;  ///< faults the reference survives and the design does not
+  double design_mean_max_error_m = 0.0;
+  double reference_mean_max_error_m = 0.0;
+  double ratio = 0.0;
+};
+
+/// Throws std::invalid_argument when the two lists do not name the same scenarios in order.
+FaultSetComparison CompareFaultSets(const std::vector<FaultSetRun>& design,
+                                    const std::vector<FaultSetRun>& reference);
 
 }  // namespace ftc::sim

@@ -43,21 +43,26 @@ struct AirframeParams {
   double speed_max = 0.0;
   double motor_tau = 0.0;
 
+  /// From an airframe object: a header type's (AF{}) or an ftc::AirframeData's values.
   template <typename AF>
-  static AirframeParams FromHeader() {
+  static AirframeParams From(const AF& af, const std::string& name) {
     static_assert(AF::kNumRotors <= kMaxRotors, "raise ftc::sim::kMaxRotors");
     AirframeParams p;
-    p.name = AF::kName;
+    p.name = name;
     p.n = AF::kNumRotors;
-    p.mass = AF::kMass;
-    for (int k = 0; k < 3; ++k) p.inertia[k] = AF::kInertia[k];
-    p.gravity = AF::kGravity;
+    p.mass = af.kMass;
+    for (int k = 0; k < 3; ++k) p.inertia[k] = af.kInertia[k];
+    p.gravity = af.kGravity;
     for (int j = 0; j < 4; ++j)
-      for (int i = 0; i < AF::kNumRotors; ++i) p.bca[j][i] = AF::kBca[j][i];
-    p.kt = AF::kThrustCoefficient;
-    p.speed_max = AF::kRotorSpeedMax;
-    p.motor_tau = AF::kMotorTimeConstant;
+      for (int i = 0; i < AF::kNumRotors; ++i) p.bca[j][i] = af.kBca[j][i];
+    p.kt = af.kThrustCoefficient;
+    p.speed_max = af.kRotorSpeedMax;
+    p.motor_tau = af.kMotorTimeConstant;
     return p;
+  }
+  template <typename AF>
+  static AirframeParams FromHeader() {
+    return From(AF{}, AF::kName);
   }
 };
 

@@ -13,10 +13,13 @@
 
 namespace ftc::sim {
 
+/// Flies the airframe values `values` (a header type's AF{} or an ftc::AirframeData) named
+/// `name`; the scenario's airframe name is not used.
 template <typename AF>
-RunResult RunWithAirframe(const Scenario& sc, const RunOptions& opt) {
+RunResult RunWithValues(const Scenario& sc, const RunOptions& opt, const AF& values,
+                        const std::string& name) {
   constexpr int N = AF::kNumRotors;
-  const AirframeParams af = AirframeParams::FromHeader<AF>();
+  const AirframeParams af = AirframeParams::From(values, name);
   PlantOptions po;
   po.mass_scale = sc.mass_scale;
   for (int k = 0; k < 3; ++k) po.inertia_scale[k] = sc.inertia_scale[k];
@@ -42,8 +45,8 @@ RunResult RunWithAirframe(const Scenario& sc, const RunOptions& opt) {
   const bool feed_true_lae =
       sc.controller != ControllerKind::kNominal && sc.fdd == FddSource::kTrueLae;
   // The controller is large (filters, MRAC matrices): keep it off the stack.
-  auto ctl = std::make_unique<Controller<double, AF>>(cfg);
-  const GainSchedule<double, AF> sched;
+  auto ctl = std::make_unique<Controller<double, AF>>(values, cfg);
+  const GainSchedule<double, AF> sched(values);
 
   double p0[3];
   double yaw0 = sc.reference.yaw;
@@ -75,7 +78,7 @@ RunResult RunWithAirframe(const Scenario& sc, const RunOptions& opt) {
 
   RunResult res;
   res.scenario = sc.name;
-  res.airframe = AF::kName;
+  res.airframe = name;
   res.controller = ControllerName(sc.controller);
   res.fdd = sc.controller == ControllerKind::kNominal ? "none" : FddName(sc.fdd);
   res.num_rotors = N;
@@ -199,6 +202,12 @@ RunResult RunWithAirframe(const Scenario& sc, const RunOptions& opt) {
                                   : std::numeric_limits<double>::quiet_NaN();
   if (m.recovered && last_exceed < 0.0) m.recovery_time_s = 0.0;
   return res;
+}
+
+/// The registry's entry point for a generated header type.
+template <typename AF>
+RunResult RunWithAirframe(const Scenario& sc, const RunOptions& opt) {
+  return RunWithValues(sc, opt, AF{}, AF::kName);
 }
 
 }  // namespace ftc::sim

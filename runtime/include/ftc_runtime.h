@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ftc/airframe_contract.h"
+#include "ftc/airframe_data.h"
 #include "ftc/allocation.h"
 #include "ftc/cholesky.h"
 #include "ftc/command_filter.h"

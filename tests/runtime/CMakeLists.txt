@@ -14,7 +14,7 @@ endfunction()
 
 ftc_runtime_test(runtime_test
   gain_schedule_test.cc ftc_law_test.cc allocation_test.cc lve_test.cc mrac_test.cc
-  fdd_speed_test.cc tskf_test.cc controller_test.cc)
+  fdd_speed_test.cc tskf_test.cc controller_test.cc airframe_data_test.cc)
 # Separate program: it replaces the global operator new to count allocations.
 ftc_runtime_test(runtime_zero_alloc_test zero_alloc_test.cc)
 

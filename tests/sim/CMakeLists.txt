@@ -12,3 +12,6 @@ ftc_add_test(sim_plots_test SOURCES run_plots_test.cc LIBS ftc::sim)
 # Flight as the judge: each committed tuned header against the paper's gains on the
 # verification fault set (sim/fault_set.h), one ctest per airframe (about 1 s each).
 ftc_add_test(sim_flight_acceptance_test SOURCES flight_acceptance_test.cc LIBS ftc::sim)
+
+# Airframe values flown without a compiled header, against the committed headers.
+ftc_add_test(sim_airframe_values_test SOURCES airframe_values_test.cc LIBS ftc::sim)

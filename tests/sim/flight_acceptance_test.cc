@@ -16,50 +16,27 @@
 namespace ftc::sim {
 namespace {
 
-struct Comparison {
-  int faults = 0;
-  int paper_survived = 0;
-  int tuned_survived = 0;
-  int lost = 0;  // faults the paper's gains survive and the tuned ones do not
-  double paper_mean_max_error = 0.0;
-  double tuned_mean_max_error = 0.0;
-};
-
-Comparison Compare(const std::string& tuned, const std::string& paper) {
+FaultSetComparison Compare(const std::string& tuned, const std::string& paper) {
   const AirframeEntry* a = FindAirframe(tuned);
   const AirframeEntry* b = FindAirframe(paper);
   EXPECT_NE(a, nullptr) << tuned;
   EXPECT_NE(b, nullptr) << paper;
-  Comparison c;
-  if (a == nullptr || b == nullptr) return c;
+  if (a == nullptr || b == nullptr) return FaultSetComparison{};
   EXPECT_EQ(a->num_rotors, b->num_rotors);
   const auto ta = FlyFaultSet(VerificationFaultSet(tuned, a->num_rotors));
   const auto tb = FlyFaultSet(VerificationFaultSet(paper, b->num_rotors));
-  c.faults = static_cast<int>(ta.size());
   std::printf("%-16s %28s %28s\n", tuned.c_str(), "tuned: crash max err (m)", "paper: crash max err (m)");
-  int both = 0;
-  for (std::size_t i = 0; i < ta.size(); ++i) {
+  for (std::size_t i = 0; i < ta.size() && i < tb.size(); ++i) {
     const Metrics& m = ta[i].metrics;
     const Metrics& p = tb[i].metrics;
     std::printf("  %-14s %20d %7.3f %20d %7.3f\n", ta[i].name.c_str(), m.crashed,
                 m.max_position_error_m, p.crashed, p.max_position_error_m);
-    c.tuned_survived += !m.crashed;
-    c.paper_survived += !p.crashed;
-    if (!p.crashed) {
-      if (m.crashed) ++c.lost;
-      c.paper_mean_max_error += p.max_position_error_m;
-      c.tuned_mean_max_error += m.max_position_error_m;
-      ++both;
-    }
   }
-  if (both > 0) {
-    c.paper_mean_max_error /= both;
-    c.tuned_mean_max_error /= both;
-  }
+  const FaultSetComparison c = CompareFaultSets(ta, tb);
   std::printf("  %d faults: tuned survives %d, paper %d; mean max error over the paper's "
               "survivors: tuned %.3f m, paper %.3f m (ratio %.3f)\n",
-              c.faults, c.tuned_survived, c.paper_survived, c.tuned_mean_max_error,
-              c.paper_mean_max_error, c.tuned_mean_max_error / c.paper_mean_max_error);
+              c.faults, c.design_survived, c.reference_survived, c.design_mean_max_error_m,
+              c.reference_mean_max_error_m, c.ratio);
   return c;
 }
 
@@ -73,11 +50,11 @@ class FlightAcceptance : public ::testing::TestWithParam<Case> {};
 
 TEST_P(FlightAcceptance, TunedGainsFlyAtLeastAsWellAsThePapers) {
   const Case k = GetParam();
-  const Comparison c = Compare(k.tuned, k.paper);
+  const FaultSetComparison c = Compare(k.tuned, k.paper);
   ASSERT_GE(c.faults, 29);
   EXPECT_EQ(c.lost, 0) << "faults the paper's gains survive and the tuned ones do not";
-  EXPECT_GE(c.tuned_survived, c.paper_survived);
-  EXPECT_LE(c.tuned_mean_max_error, k.bound * c.paper_mean_max_error);
+  EXPECT_GE(c.design_survived, c.reference_survived);
+  EXPECT_LE(c.design_mean_max_error_m, k.bound * c.reference_mean_max_error_m);
 }
 
 // No worse than the paper's gains everywhere, 0.9 times theirs on the paper's hexacopter.

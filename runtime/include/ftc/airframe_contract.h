@@ -49,6 +49,9 @@
 // several translation units. Arrays are row-major double; the runtime converts them once to its
 // scalar type at construction. AirframeContract<AF> below checks every member and extent at
 // compile time (a missing or mis-sized member is a compile error naming the member).
+// ftc::AirframeData (airframe_data.h) holds the same members in an object, for a design whose
+// values exist only at run time (the simulator flies freshly tuned gains with it); the
+// controller takes such an object in its constructor and checks its values there.
 #pragma once
 
 #include <type_traits>
@@ -58,26 +61,36 @@ namespace ftc {
 constexpr int kMracStates = 10;  ///< [z zdot e_zI phi p theta q psi r e_psiI]
 constexpr int kVirtualInputs = 4;  ///< [T L M N]
 
+/// The sizes and element types of an airframe, for either kind of airframe type:
+///   * a generated header (static constexpr members, values known at compile time), or
+///   * ftc::AirframeData (airframe_data.h): the same member names as non-static members of an
+///     object, for values known only at run time (a design flown before its header is written).
+/// The runtime reads every value through an object `af` (af.kMass, af.kBca[j][i]), which for a
+/// header type names its static members, so both kinds run the same code.
 template <typename AF>
-struct AirframeContract {
+struct AirframeShape {
   static constexpr int N = AF::kNumRotors;
   static_assert(N >= 4, "kNumRotors: at least four rotors are needed for 4 virtual inputs");
   template <typename T, int R, int C>
   static constexpr bool is2d = std::extent_v<T, 0> == R && std::extent_v<T, 1> == C;
-  static_assert(std::is_same_v<std::remove_cv_t<decltype(AF::kMass)>, double>, "kMass: double");
+  template <typename T>
+  static constexpr bool is_double = std::is_same_v<std::remove_cv_t<T>, double>;
+  static_assert(is_double<decltype(AF::kMass)>, "kMass: double");
   static_assert(std::extent_v<decltype(AF::kInertia)> == 3, "kInertia[3]");
-  static_assert(std::is_same_v<std::remove_cv_t<decltype(AF::kGravity)>, double>, "kGravity");
+  static_assert(is_double<decltype(AF::kGravity)>, "kGravity: double");
   static_assert(is2d<decltype(AF::kBca), 4, N>, "kBca[4][kNumRotors]");
   static_assert(is2d<decltype(AF::kBcaPinv), N, 4>, "kBcaPinv[kNumRotors][4]");
   static_assert(is2d<decltype(AF::kLaeToLve), 4, N>, "kLaeToLve[4][kNumRotors]");
   static_assert(std::extent_v<decltype(AF::kMomentLimit)> == 3, "kMomentLimit[3]");
-  static_assert(AF::kRotorThrustMax > AF::kRotorThrustMin, "kRotorThrustMax > kRotorThrustMin");
-  static_assert(AF::kRotorThrustMin >= 0.0, "kRotorThrustMin >= 0");
-  static_assert(AF::kThrustCoefficient > 0.0, "kThrustCoefficient > 0");
-  static_assert(AF::kRotorSpeedMax > 0.0, "kRotorSpeedMax > 0");
-  static_assert(AF::kMotorTimeConstant >= 0.0, "kMotorTimeConstant >= 0");
-  static_assert(AF::kCommandFilterTau >= 0.0, "kCommandFilterTau >= 0");
-  static_assert(AF::kMass > 0.0, "kMass > 0");
+  static_assert(is_double<decltype(AF::kRotorThrustMin)>, "kRotorThrustMin: double");
+  static_assert(is_double<decltype(AF::kRotorThrustMax)>, "kRotorThrustMax: double");
+  static_assert(is_double<decltype(AF::kThrustCoefficient)>, "kThrustCoefficient: double");
+  static_assert(is_double<decltype(AF::kRotorSpeedMax)>, "kRotorSpeedMax: double");
+  static_assert(is_double<decltype(AF::kMotorTimeConstant)>, "kMotorTimeConstant: double");
+  static_assert(is_double<decltype(AF::kCommandFilterTau)>, "kCommandFilterTau: double");
+  static_assert(AF::kXPitchDegree >= 0 && AF::kYRollDegree >= 0 && AF::kZDegree >= 0 &&
+                    AF::kPsiDegree >= 0,
+                "gain surface degrees >= 0");
   static_assert(is2d<decltype(AF::kXPitchGains), AF::kXPitchDegree + 1, 5>,
                 "kXPitchGains[kXPitchDegree + 1][5]");
   static_assert(is2d<decltype(AF::kYRollGains), AF::kYRollDegree + 1, 5>,
@@ -90,11 +103,81 @@ struct AirframeContract {
   static_assert(is2d<decltype(AF::kMracBr), kMracStates, 4>, "kMracBr[10][4]");
   static_assert(is2d<decltype(AF::kMracP), kMracStates, kMracStates>, "kMracP[10][10]");
   static_assert(std::extent_v<decltype(AF::kMracGamma)> == 4, "kMracGamma[4]");
+  static_assert(is_double<decltype(AF::kMracThetaMax)>, "kMracThetaMax: double");
+  static_assert(is_double<decltype(AF::kMracProjEpsilon)>, "kMracProjEpsilon: double");
+  static constexpr bool value = true;
+};
+
+/// True for ftc::AirframeData (values in an object), false for a generated header (C++17:
+/// detected by the member kValuesInObject, which only AirframeData declares).
+template <typename AF, typename = void>
+inline constexpr bool kValuesInObject = false;
+template <typename AF>
+inline constexpr bool kValuesInObject<AF, std::void_t<decltype(AF::kValuesInObject)>> =
+    AF::kValuesInObject;
+
+/// A generated header: its shape and, at compile time, the value ranges below.
+template <typename AF>
+struct AirframeContract {
+  static_assert(AirframeShape<AF>::value);
+  static_assert(AF::kRotorThrustMax > AF::kRotorThrustMin, "kRotorThrustMax > kRotorThrustMin");
+  static_assert(AF::kRotorThrustMin >= 0.0, "kRotorThrustMin >= 0");
+  static_assert(AF::kThrustCoefficient > 0.0, "kThrustCoefficient > 0");
+  static_assert(AF::kRotorSpeedMax > 0.0, "kRotorSpeedMax > 0");
+  static_assert(AF::kMotorTimeConstant >= 0.0, "kMotorTimeConstant >= 0");
+  static_assert(AF::kCommandFilterTau >= 0.0, "kCommandFilterTau >= 0");
+  static_assert(AF::kMass > 0.0, "kMass > 0");
   static_assert(AF::kMracThetaMax > 0.0, "kMracThetaMax > 0");
   static_assert(AF::kMracProjEpsilon > 0.0, "kMracProjEpsilon > 0");
   static_assert(sizeof(AF::kName) > 1, "kName: non-empty config name");
   static_assert(sizeof(AF::kSourceHash) > 0, "kSourceHash");
   static constexpr bool value = true;
 };
+
+namespace detail {
+template <int K>
+constexpr bool finite_all(const double (&a)[K]) {
+  for (int i = 0; i < K; ++i)
+    if (!(a[i] - a[i] == 0.0)) return false;  // false for NaN and +-inf
+  return true;
+}
+template <int R, int C>
+constexpr bool finite_all(const double (&a)[R][C]) {
+  for (int i = 0; i < R; ++i)
+    if (!finite_all(a[i])) return false;
+  return true;
+}
+constexpr bool finite_one(double x) { return x - x == 0.0; }
+}  // namespace detail
+
+/// The run-time check of an airframe's values, for both kinds (the controller calls it at
+/// construction; a failure is kBadConfig): every number finite, and the ranges the contract
+/// asserts for headers plus kMass, kInertia, kGravity and kMomentLimit > 0 and kMracGamma >= 0.
+template <typename AF>
+constexpr bool airframe_values_ok(const AF& af) {
+  using detail::finite_all;
+  using detail::finite_one;
+  const double scalars[] = {af.kMass, af.kGravity, af.kRotorThrustMin, af.kRotorThrustMax,
+                            af.kThrustCoefficient, af.kRotorSpeedMax, af.kMotorTimeConstant,
+                            af.kCommandFilterTau, af.kMracThetaMax, af.kMracProjEpsilon};
+  for (double x : scalars)
+    if (!finite_one(x)) return false;
+  if (!(finite_all(af.kInertia) && finite_all(af.kBca) && finite_all(af.kBcaPinv) &&
+        finite_all(af.kLaeToLve) && finite_all(af.kMomentLimit) && finite_all(af.kXPitchGains) &&
+        finite_all(af.kYRollGains) && finite_all(af.kZGains) && finite_all(af.kPsiGains) &&
+        finite_all(af.kMracAref) && finite_all(af.kMracB) && finite_all(af.kMracBr) &&
+        finite_all(af.kMracP) && finite_all(af.kMracGamma)))
+    return false;
+  if (!(af.kMass > 0.0 && af.kGravity > 0.0 && af.kRotorThrustMin >= 0.0 &&
+        af.kRotorThrustMax > af.kRotorThrustMin && af.kThrustCoefficient > 0.0 &&
+        af.kRotorSpeedMax > 0.0 && af.kMotorTimeConstant >= 0.0 && af.kCommandFilterTau >= 0.0 &&
+        af.kMracThetaMax > 0.0 && af.kMracProjEpsilon > 0.0))
+    return false;
+  for (int k = 0; k < 3; ++k)
+    if (!(af.kInertia[k] > 0.0 && af.kMomentLimit[k] > 0.0)) return false;
+  for (int k = 0; k < 4; ++k)
+    if (!(af.kMracGamma[k] >= 0.0)) return false;
+  return true;
+}
 
 }  // namespace ftc

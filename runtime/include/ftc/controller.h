@@ -25,15 +25,19 @@
 //   * a non-finite computed command or virtual input (cannot happen with accepted inputs and a
 //     valid header): last safe command, MRAC reset, integrators not advanced, kInternalNonFinite
 //     (error);
-//   * an invalid configuration (dt not finite or <= 0): hover command, kBadConfig (error).
+//   * an invalid configuration (dt not finite or <= 0): hover command, kBadConfig (error); the
+//     same for airframe values that fail airframe_values_ok (a non-finite number, a mass or
+//     thrust range out of range: airframe_contract.h), with an all-zero hover command.
 // The output Command is written on every call and always holds finite thrusts within the limits
 // (the filtered thrust is clamped to them: the convex combination can round one ulp outside).
 // No heap, no exceptions, no virtual calls: everything is stored in the object.
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include "ftc/airframe_contract.h"
+#include "ftc/airframe_data.h"
 #include "ftc/allocation.h"
 #include "ftc/command_filter.h"
 #include "ftc/fdd_speed.h"
@@ -79,9 +83,16 @@ struct Command {
   S lve[4];            ///< LVE used this step [gamma_T gamma_L gamma_M gamma_N]
 };
 
+/// AF: a generated header type (values at compile time, checked by AirframeContract), or an
+/// AirframeData<...> (airframe_data.h) whose values are passed to the constructor. Either way
+/// the values are checked once at construction (airframe_values_ok): a failure makes every step
+/// return kBadConfig with an all-zero command.
 template <typename S, typename AF>
 class Controller {
-  static_assert(AirframeContract<AF>::value, "airframe header does not satisfy the contract");
+  static_assert(AirframeShape<AF>::value, "airframe type does not have the contract's shape");
+  // std::disjunction instantiates the header contract only for header types.
+  static_assert(std::disjunction_v<std::bool_constant<kValuesInObject<AF>>, AirframeContract<AF>>,
+                "airframe header does not satisfy the contract");
 
  public:
   static constexpr int N = AF::kNumRotors;
@@ -89,27 +100,35 @@ class Controller {
   /// States and references with an entry beyond this magnitude are rejected (kInputOutOfRange).
   static constexpr S kMaxInputMagnitude = S(1e6);
 
+  /// A header type's controller (its values are the static members).
   explicit Controller(const ControllerConfig<S>& cfg = ControllerConfig<S>())
+      : Controller(AF{}, cfg) {}
+
+  /// The controller of the airframe values `af` (copied: the object need not outlive it).
+  explicit Controller(const AF& af, const ControllerConfig<S>& cfg = ControllerConfig<S>())
       : cfg_(cfg),
-        config_ok_(std::isfinite(cfg.dt) && cfg.dt > S(0)),
-        dt_(config_ok_ ? cfg.dt : S(0.0025)),
-        map_(AF::kMass, AF::kInertia),
-        alloc_(AF::kBca, AF::kBcaPinv, AF::kRotorThrustMin, AF::kRotorThrustMax),
-        filter_(static_cast<S>(AF::kCommandFilterTau), dt_),
-        lve_map_(AF::kLaeToLve),
-        mrac_(dt_),
-        fdd_(static_cast<S>(AF::kMotorTimeConstant), cfg.fdd_filter_tau,
-             cfg.fdd_min_speed_fraction * static_cast<S>(AF::kRotorSpeedMax), dt_),
-        tskf_(cfg.tskf, dt_) {
+        values_ok_(airframe_values_ok(af)),
+        config_ok_(std::isfinite(cfg.dt) && cfg.dt > S(0) && values_ok_),
+        dt_(std::isfinite(cfg.dt) && cfg.dt > S(0) ? cfg.dt : S(0.0025)),
+        sched_(af),
+        map_(af.kMass, af.kInertia),
+        alloc_(af.kBca, af.kBcaPinv, af.kRotorThrustMin, af.kRotorThrustMax),
+        filter_(static_cast<S>(af.kCommandFilterTau), dt_),
+        lve_map_(af.kLaeToLve),
+        mrac_(dt_, af),
+        fdd_(static_cast<S>(af.kMotorTimeConstant), cfg.fdd_filter_tau,
+             cfg.fdd_min_speed_fraction * static_cast<S>(af.kRotorSpeedMax), dt_),
+        tskf_(cfg.tskf, dt_, af) {
     const S n = static_cast<S>(N);
-    vlo_[0] = n * static_cast<S>(AF::kRotorThrustMin);
-    vhi_[0] = n * static_cast<S>(AF::kRotorThrustMax);
+    vlo_[0] = n * static_cast<S>(af.kRotorThrustMin);
+    vhi_[0] = n * static_cast<S>(af.kRotorThrustMax);
     for (int j = 0; j < 3; ++j) {
-      vhi_[j + 1] = static_cast<S>(AF::kMomentLimit[j]);
+      vhi_[j + 1] = static_cast<S>(af.kMomentLimit[j]);
       vlo_[j + 1] = -vhi_[j + 1];
     }
-    kt_ = static_cast<S>(AF::kThrustCoefficient);
-    g_ = static_cast<S>(AF::kGravity);
+    kt_ = static_cast<S>(af.kThrustCoefficient);
+    g_ = static_cast<S>(af.kGravity);
+    mass_ = static_cast<S>(af.kMass);
     alloc_.set_fault_aware(cfg.fault_aware_allocation);
     mrac_.set_enabled(cfg.mrac_enabled);
     mrac_.set_diagonal(cfg.mrac_diagonal);
@@ -186,8 +205,16 @@ class Controller {
     return bounded(r.pos) && std::fabs(r.yaw) <= kMaxInputMagnitude;
   }
 
+  // With values that fail airframe_values_ok the hover command is all zeros: the only command
+  // that is certainly finite and within any thrust range starting at >= 0.
   void make_hover() {
-    const S v[4] = {static_cast<S>(AF::kMass) * g_, S(0), S(0), S(0)};
+    if (!values_ok_) {
+      hover_ = Cmd{};
+      last_ = hover_;
+      filter_.reset(hover_.thrust);
+      return;
+    }
+    const S v[4] = {mass_ * g_, S(0), S(0), S(0)};
     const AllocationResult<S, N> a = alloc_.allocate(v);
     for (int i = 0; i < N; ++i) {
       hover_.thrust[i] = a.thrust[i];
@@ -293,6 +320,7 @@ class Controller {
   }
 
   ControllerConfig<S> cfg_;
+  bool values_ok_;
   bool config_ok_;
   S dt_;
   GainSchedule<S, AF> sched_;
@@ -305,7 +333,7 @@ class Controller {
   SpeedResidualFdd<S, N> fdd_;
   TskfLae<S, AF> tskf_;
   S vlo_[4], vhi_[4];
-  S kt_, g_;
+  S kt_, g_, mass_;
   S lae_[N], lae_ext_[N];
   Cmd hover_{}, last_{};
   VehicleState<S> prev_{};

@@ -39,12 +39,13 @@ struct LoopGains {
   S kpsi, kr, kipsi;            // psi:     [Kpsi Kr], K_i,psi
 };
 
-/// The four surfaces of an airframe header. lve = [gamma_T gamma_L gamma_M gamma_N].
+/// The four surfaces of an airframe (a header type, or an AirframeData object holding the
+/// values: airframe_data.h). lve = [gamma_T gamma_L gamma_M gamma_N].
 template <typename S, typename AF>
 class GainSchedule {
  public:
-  constexpr GainSchedule()
-      : x_(AF::kXPitchGains), y_(AF::kYRollGains), z_(AF::kZGains), psi_(AF::kPsiGains) {}
+  constexpr explicit GainSchedule(const AF& af = AF{})
+      : x_(af.kXPitchGains), y_(af.kYRollGains), z_(af.kZGains), psi_(af.kPsiGains) {}
 
   constexpr LoopGains<S> evaluate(const S (&lve)[4]) const {
     S gx[5], gy[5], gz[3], gp[3];

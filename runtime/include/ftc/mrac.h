@@ -47,13 +47,14 @@ class Mrac {
   static constexpr int kN = kMracStates;
   using State = Vector<S, kN>;
 
-  explicit Mrac(S dt)
-      : disc_(zoh(Matrix<S, kN, kN>::from(AF::kMracAref), Matrix<S, kN, 4>::from(AF::kMracBr), dt)),
-        btp_(Matrix<S, kN, 4>::from(AF::kMracB).transpose() * Matrix<S, kN, kN>::from(AF::kMracP)),
-        theta_max_(static_cast<S>(AF::kMracThetaMax)),
-        eps_(static_cast<S>(AF::kMracProjEpsilon)),
+  /// af: a header type's (default) or an AirframeData object's values (airframe_data.h).
+  explicit Mrac(S dt, const AF& af = AF{})
+      : disc_(zoh(Matrix<S, kN, kN>::from(af.kMracAref), Matrix<S, kN, 4>::from(af.kMracBr), dt)),
+        btp_(Matrix<S, kN, 4>::from(af.kMracB).transpose() * Matrix<S, kN, kN>::from(af.kMracP)),
+        theta_max_(static_cast<S>(af.kMracThetaMax)),
+        eps_(static_cast<S>(af.kMracProjEpsilon)),
         dt_(dt) {
-    for (int j = 0; j < 4; ++j) gamma_[j] = static_cast<S>(AF::kMracGamma[j]);
+    for (int j = 0; j < 4; ++j) gamma_[j] = static_cast<S>(af.kMracGamma[j]);
     xref_ = State::zero();
     clear_theta();
     block_diagonal_ = check_block_diagonal();

@@ -36,14 +36,15 @@ class TskfLae {
   static constexpr int N = AF::kNumRotors;
   using Filter = TwoStageKalman<S, 4, N, 4>;
 
-  TskfLae(const TskfTuning<S>& t, S dt)
+  /// af: a header type's (default) or an AirframeData object's values (airframe_data.h).
+  TskfLae(const TskfTuning<S>& t, S dt, const AF& af = AF{})
       : filter_(diag4(t.q_state), diagn(t.q_lae), diag4(t.r_meas)),
-        b_(Matrix<S, 4, N>::from(AF::kBca)),
+        b_(Matrix<S, 4, N>::from(af.kBca)),
         tuning_(t),
         dt_(dt) {
-    for (int i = 0; i < 3; ++i) inertia_[i] = static_cast<S>(AF::kInertia[i]);
-    mass_ = static_cast<S>(AF::kMass);
-    g_ = static_cast<S>(AF::kGravity);
+    for (int i = 0; i < 3; ++i) inertia_[i] = static_cast<S>(af.kInertia[i]);
+    mass_ = static_cast<S>(af.kMass);
+    g_ = static_cast<S>(af.kGravity);
   }
 
   void reset(const VehicleState<S>& s) {
