@@ -46,6 +46,8 @@ int main(int argc, char** argv) {
                  "Write the header and report into this folder instead of the config's paths");
   app.add_option("--report", synth.report_dir,
                  "Write plots (PNG and SVG) of the synthesised design into this folder");
+  app.add_flag("--skip-flights", synth.skip_flights,
+               "Write the header without flying the verification fault set first");
   bool synth_json = false;
   app.add_flag("--json", synth_json, "Print one JSON object instead of tables");
 

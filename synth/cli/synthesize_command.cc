@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "synth/io/atomic_write.h"
+#include "codegen/codegen_input.h"
 #include "codegen/generate_header.h"
 #include "synth/config/design_config.h"
 #include "synth/design/evaluation.h"
@@ -189,6 +190,21 @@ EmitOutcome EmitDesignOutputs(const config::DesignConfig& config,
       return out;
     }
   }
+  // Flight as the judge, before anything is written (the numbers the header will hold).
+  if (!config.header_path.empty() && !o.skip_flights) {
+    try {
+      out.flights = VerifyInFlight(codegen::MakeCodegenInput(
+          config.name, "ftc_generated::" + config.name, FTC_VERSION_STRING, "", config.gravity,
+          schedule, config.airframe));
+    } catch (const std::invalid_argument& ex) {
+      out.error = std::string("cannot fly the design: ") + ex.what();
+      return out;
+    }
+    if (!out.flights->passed) {
+      out.error = out.flights->verdict;
+      return out;
+    }
+  }
   if (!o.gains_out.empty()) {
     Write(o.gains_out, GainsYaml(schedule, config.name));
     out.files.push_back(o.gains_out);
@@ -201,12 +217,17 @@ EmitOutcome EmitDesignOutputs(const config::DesignConfig& config,
     io::Json j = report::EvaluationJson(e);
     j["feasible"] = true;
     j["gains"] = GainsJson(schedule);
+    if (out.flights) j["flight_verification"] = FlightVerificationJson(*out.flights);
     Write(config.report_path, j.Dump(2) + "\n");
     out.files.push_back(config.report_path);
   }
   if (!o.report_dir.empty()) {
     report::PrepareOutputFolder(o.report_dir);
-    const auto stems = report::WriteReportPlots(config, schedule, o.report_dir);
+    auto stems = report::WriteReportPlots(config, schedule, o.report_dir);
+    if (out.flights) {
+      report::WriteFigure(FlightVerificationFigure(*out.flights), o.report_dir, "flight_verification");
+      stems.push_back("flight_verification");
+    }
     out.files.push_back(fmt::format("{} plots (PNG and SVG) to {}", stems.size(), o.report_dir));
   }
   out.written = true;
@@ -313,10 +334,12 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o, const design:
     for (const auto& f : check_failures) stability.push_back(f);
     j["stability_check_failures"] = std::move(stability);
     if (!emitted.error.empty()) j["error"] = emitted.error;
+    if (emitted.flights) j["flight_verification"] = FlightVerificationJson(*emitted.flights);
     j["seconds"] = s.seconds;
     out.text = j.Dump(2) + "\n";
   } else {
     out.text = report::FormatEvaluation(e);
+    if (emitted.flights) out.text += "\n" + FormatFlightVerification(*emitted.flights) + "\n";
     for (const auto& l : s.loops) {
       std::string stages;
       for (std::size_t k = 1; k < l.result.stages.size(); ++k) {

@@ -2,9 +2,11 @@
 // `ftcsynth --config FILE`: tunes every loop of the configuration (design/synthesis.h), then
 // scores the result like `ftcsynth evaluate` (the paper's Tables 2 and 3) and reports.
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "synth/cli/flight_verification.h"
 #include "synth/config/design_config.h"
 #include "synth/control/gain_schedule.h"
 #include "synth/design/evaluation.h"
@@ -26,6 +28,7 @@ struct SynthesizeOptions {
   std::string gains_out;       // when set, the tuned gains are written there (YAML, atomic)
   std::string output_dir;      // when set, the header and report go there (same file names)
   std::string report_dir;      // when set, the plots (synth/report/plots.h) go there
+  bool skip_flights = false;   // no flight verification (flight_verification.h) before writing
 };
 
 struct SynthesizeOutcome {
@@ -48,13 +51,17 @@ void CheckOutputPaths(const config::DesignConfig& config, const SynthesizeOption
 
 // The outputs of a design (gains file, header, JSON report, plots), written only after the
 // independent stability check (design/synthesis_stability.h) of `schedule` on every design
-// model passes: when it fails, or the header generator refuses the gains (`error`), nothing
-// is written and `written` is false. Every file is written atomically; `files` lists them.
+// model passes and, for a header, the flight verification (flight_verification.h; skipped with
+// options.skip_flights) passes: when either fails, or the header generator refuses the gains
+// (`error`), nothing is written and `written` is false. The flights go into report.json
+// ("flight_verification") and, with a --report folder, the plot flight_verification.png/.svg.
+// Every file is written atomically; `files` lists them.
 struct EmitOutcome {
   design::StabilityCheck check;
   bool written = false;
   std::vector<std::string> files;
-  std::string error;  // the header generator refused the design (nothing written)
+  std::string error;  // the header generator or the flight verification refused the design
+  std::optional<FlightVerification> flights;  // when flown
 };
 EmitOutcome EmitDesignOutputs(const config::DesignConfig& config,
                               const control::GainSchedule& schedule,

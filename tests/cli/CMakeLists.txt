@@ -55,6 +55,7 @@ target_compile_definitions(cli_synthesize_failure_test PRIVATE FTCSYNTH_EXE="$<T
 add_dependencies(cli_synthesize_failure_test ftcsynth)
 # The output path in-process: unstable gains refused, the optimiser seam (failing, lying).
 ftc_add_test(cli_emit_outputs_test SOURCES emit_outputs_test.cc LIBS ftc::cli ftc::config)
+ftc_add_test(cli_flight_verification_test SOURCES flight_verification_test.cc LIBS ftc::cli ftc::config)
 
 # `ftcsynth sof`: progress and --quiet, and the JSON norm rechecked outside the tool.
 ftc_add_test(cli_sof_test SOURCES sof_cli_test.cc LIBS ftc::benchmark ftc::lti ftc::io)

@@ -1,0 +1,51 @@
+#pragma once
+// Flight as the judge of a design, before its header is written: `ftcsynth --config` flies the
+// gains it has just tuned on the verification fault set of the airframe (sim/fault_set.h:
+// 5 n + 9 faults for n rotors, FTC with the runtime's speed-residual FDD and the header's
+// motor lag, 20 s each) with the very numbers the header will hold (codegen's input, flown as
+// sim::AirframeValues: bit-identical to the compiled header), and beside them the reference
+// design of the same airframe when the simulator has one: the header named
+// "paper_<config name>" (generated/paper_hexa.hpp for models/hexa.yaml, ...) with the same
+// rotor count.
+//
+// Verdict (gate): with a reference, the design must survive every fault the reference
+// survives; the header is not written otherwise. The mean maximum position error over the
+// faults the reference survives is reported beside the reference's, with their ratio (the
+// flight acceptance test holds the committed headers to a ratio bound). Without a reference
+// the flights are reported and nothing is gated.
+#include <string>
+#include <vector>
+
+#include "codegen/codegen_input.h"
+#include "sim/airframe_values.h"
+#include "sim/fault_set.h"
+#include "synth/io/json.h"
+#include "synth/report/plot_writer.h"
+
+namespace ftc::cli {
+
+struct FlightVerification {
+  std::string design;     ///< the config name
+  std::string reference;  ///< the reference header's name; empty: none
+  std::vector<sim::FaultSetRun> design_runs, reference_runs;  ///< reference_runs empty: none
+  sim::FaultSetComparison comparison;  ///< against the reference (when there is one)
+  bool passed = true;
+  std::string verdict;  ///< one line
+};
+
+/// Every number of the header that `input` generates, as flyable values.
+sim::AirframeValues FlightValues(const codegen::CodegenInput& input);
+
+/// Flies the fault set with the design's values and, when the simulator has one, the
+/// reference's. Throws std::invalid_argument when the values cannot be flown
+/// (sim::RunScenario).
+FlightVerification VerifyInFlight(const codegen::CodegenInput& input);
+
+/// The table printed beside Tables 2 and 3: one row per fault, then the verdict.
+std::string FormatFlightVerification(const FlightVerification& v);
+/// report.json's "flight_verification": per-fault metrics of both designs and the summary.
+io::Json FlightVerificationJson(const FlightVerification& v);
+/// The figure: maximum position error and recovery time per fault, design and reference.
+report::Figure FlightVerificationFigure(const FlightVerification& v);
+
+}  // namespace ftc::cli
