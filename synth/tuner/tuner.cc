@@ -117,19 +117,22 @@ StartResult RunStart(TuningProblem problem, int index, const std::string& label,
 
 }  // namespace
 
-CertifiedValues Certify(const TuningProblem& problem, const Eigen::VectorXd& x) {
+namespace {
+
+// The summary of exact goal values and abscissas (as Certify computes them) under the holds of
+// `problem`: the values do not depend on the holds, so a change of holds needs no new norms.
+CertifiedValues Summarize(const TuningProblem& problem, std::vector<std::vector<double>> values,
+                          std::vector<double> abscissa) {
   CertifiedValues c;
   bool any_soft = false;
   for (const auto& point : problem.points) {
     for (const auto& g : point.goals) any_soft = any_soft || !g.requirement().hard;
   }
-  for (const auto& point : problem.points) {
-    const Eigen::MatrixXd K = point.gain.Evaluate(x);
-    std::vector<double> values;
+  for (std::size_t p = 0; p < problem.points.size(); ++p) {
+    const auto& point = problem.points[p];
     for (std::size_t g = 0; g < point.goals.size(); ++g) {
       const auto& goal = point.goals[g];
-      const double v = goal.Certified(K).value;
-      values.push_back(v);
+      const double v = values[p][g];
       if (!goal.requirement().hard || !any_soft) {
         c.worst_soft = std::max(c.worst_soft, v);
         if (!point.IsHeld(g)) c.worst_free = std::max(c.worst_free, v);
@@ -137,12 +140,26 @@ CertifiedValues Certify(const TuningProblem& problem, const Eigen::VectorXd& x) 
       if (point.IsHeld(g)) c.held_excess = std::max(c.held_excess, v / point.held_bounds[g] - 1.0);
       if (goal.requirement().hard) c.worst_hard = std::max(c.worst_hard, v);
     }
-    c.values.push_back(std::move(values));
-    const double a = goals::ClosedLoopSpectralAbscissa(point.stability_plant, K, false).value;
-    c.abscissa.push_back(a);
-    if (!(a < -problem.min_decay)) c.stable = false;
+    if (!(abscissa[p] < -problem.min_decay)) c.stable = false;
   }
+  c.values = std::move(values);
+  c.abscissa = std::move(abscissa);
   return c;
+}
+
+}  // namespace
+
+CertifiedValues Certify(const TuningProblem& problem, const Eigen::VectorXd& x) {
+  std::vector<std::vector<double>> values;
+  std::vector<double> abscissa;
+  for (const auto& point : problem.points) {
+    const Eigen::MatrixXd K = point.gain.Evaluate(x);
+    std::vector<double> v;
+    for (const auto& goal : point.goals) v.push_back(goal.Certified(K).value);
+    values.push_back(std::move(v));
+    abscissa.push_back(goals::ClosedLoopSpectralAbscissa(point.stability_plant, K, false).value);
+  }
+  return Summarize(problem, std::move(values), std::move(abscissa));
 }
 
 namespace {
@@ -183,7 +200,10 @@ void RunLexicographicStages(const TuningProblem& problem, const TunerOptions& op
   if (!any_soft) return;  // hard goals playing the soft role: nothing to order
   bool hold_all = false;  // set when holding the pinned pairs alone did not help
   for (int stage = 2; stage <= 1 + options.lexicographic_stages; ++stage) {
-    const CertifiedValues current = Certify(staged, result.x);
+    // result.certified holds the exact values at result.x (Certify'd by the last stage or
+    // start); only their summary changes with the holds.
+    const CertifiedValues current =
+        Summarize(staged, result.certified.values, result.certified.abscissa);
     const double t = current.worst_free;
     if (!current.stable || current.worst_hard > 1.0 || !std::isfinite(t) || !(t > 0.0)) return;
     // Hold the active free soft pairs below t: those that no parameter moves if there are
@@ -210,7 +230,7 @@ void RunLexicographicStages(const TuningProblem& problem, const TunerOptions& op
       }
     }
     if (free == 0) return;
-    const CertifiedValues before = Certify(staged, result.x);
+    const CertifiedValues before = Summarize(staged, current.values, current.abscissa);
     StageResult sr;
     sr.stage = stage;
     sr.held = held;
@@ -221,9 +241,8 @@ void RunLexicographicStages(const TuningProblem& problem, const TunerOptions& op
                                    "minimising the other {} (worst now {})", stage, held, Value(t), free,
                                    Value(before.worst_free)));
     }
-    TunerOptions one = options;
     const StartResult r =
-        RunStart(staged, stage, fmt::format("stage {}", stage), result.x, one, progress_mutex);
+        RunStart(staged, stage, fmt::format("stage {}", stage), result.x, options, progress_mutex);
     sr.evaluations = r.evaluations;
     sr.accepted = r.certified.stable && r.certified.worst_hard <= 1.0 &&
                   r.certified.held_excess <= options.grid_tolerance &&
