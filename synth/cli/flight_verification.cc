@@ -88,13 +88,20 @@ sim::AirframeValues FlightValues(const codegen::CodegenInput& in) {
   return v;
 }
 
-FlightVerification VerifyInFlight(const codegen::CodegenInput& input) {
+FlightVerification VerifyInFlight(const codegen::CodegenInput& input, const std::string& reference) {
   const sim::AirframeValues values = FlightValues(input);
+  const sim::AirframeEntry* ref = sim::FindAirframe(reference.empty() ? "paper_" + values.name : reference);
+  if (!reference.empty()) {
+    if (ref == nullptr) throw std::invalid_argument("the simulator has no header " + reference);
+    if (ref->num_rotors != values.num_rotors) {
+      throw std::invalid_argument(fmt::format("{} has {} rotors, the design {}", reference,
+                                              ref->num_rotors, values.num_rotors));
+    }
+  }
   FlightVerification v;
   v.design = values.name;
   const auto faults = sim::VerificationFaultSet(values.name, values.num_rotors);
   v.design_runs = sim::FlyFaultSet(faults, values);
-  const sim::AirframeEntry* ref = sim::FindAirframe("paper_" + values.name);
   if (ref != nullptr && ref->num_rotors == values.num_rotors) {
     v.reference = ref->name;
     v.reference_runs = sim::FlyFaultSet(sim::VerificationFaultSet(ref->name, ref->num_rotors));
@@ -122,8 +129,8 @@ FlightVerification VerifyInFlight(const codegen::CodegenInput& input) {
     v.comparison.reference_mean_max_error_m = Nan();
     v.comparison.ratio = Nan();
     v.verdict = fmt::format(
-        "flight verification (no reference header paper_{}): survives {}/{} faults, mean max "
-        "position error {:.3f} m",
+        "flight verification (no reference: the simulator has no paper_{}): survives {}/{} "
+        "faults, mean max position error {:.3f} m",
         values.name, survived, v.comparison.faults, v.comparison.design_mean_max_error_m);
   }
   return v;

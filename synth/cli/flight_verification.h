@@ -4,9 +4,9 @@
 // 5 n + 9 faults for n rotors, FTC with the runtime's speed-residual FDD and the header's
 // motor lag, 20 s each) with the very numbers the header will hold (codegen's input, flown as
 // sim::AirframeValues: bit-identical to the compiled header), and beside them the reference
-// design of the same airframe when the simulator has one: the header named
-// "paper_<config name>" (generated/paper_hexa.hpp for models/hexa.yaml, ...) with the same
-// rotor count.
+// design of the same airframe: the configuration's flight_reference, or else the header named
+// "paper_<config name>" (generated/paper_hexa.hpp for models/hexa.yaml, ...) when the
+// simulator has it with the same rotor count.
 //
 // Verdict (gate): with a reference, the design must survive every fault the reference
 // survives; the header is not written otherwise. The mean maximum position error over the
@@ -36,10 +36,12 @@ struct FlightVerification {
 /// Every number of the header that `input` generates, as flyable values.
 sim::AirframeValues FlightValues(const codegen::CodegenInput& input);
 
-/// Flies the fault set with the design's values and, when the simulator has one, the
-/// reference's. Throws std::invalid_argument when the values cannot be flown
-/// (sim::RunScenario).
-FlightVerification VerifyInFlight(const codegen::CodegenInput& input);
+/// Flies the fault set with the design's values and the reference's: `reference` (a header of
+/// the simulator), or when empty paper_<name> if the simulator has it. Throws
+/// std::invalid_argument when the values cannot be flown (sim::RunScenario), when `reference`
+/// is not a header of the simulator or has another rotor count.
+FlightVerification VerifyInFlight(const codegen::CodegenInput& input,
+                                  const std::string& reference = "");
 
 /// The table printed beside Tables 2 and 3: one row per fault, then the verdict.
 std::string FormatFlightVerification(const FlightVerification& v);

@@ -21,6 +21,7 @@
 #include "synth/multicopter/loop_model.h"
 #include "synth/report/evaluation_report.h"
 #include "synth/report/plots.h"
+#include "sim/airframes.h"
 
 namespace ftc::cli {
 namespace {
@@ -193,9 +194,11 @@ EmitOutcome EmitDesignOutputs(const config::DesignConfig& config,
   // Flight as the judge, before anything is written (the numbers the header will hold).
   if (!config.header_path.empty() && !o.skip_flights) {
     try {
-      out.flights = VerifyInFlight(codegen::MakeCodegenInput(
-          config.name, "ftc_generated::" + config.name, FTC_VERSION_STRING, "", config.gravity,
-          schedule, config.airframe));
+      out.flights = VerifyInFlight(
+          codegen::MakeCodegenInput(config.name, "ftc_generated::" + config.name,
+                                    FTC_VERSION_STRING, "", config.gravity, schedule,
+                                    config.airframe),
+          config.flight_reference);
     } catch (const std::invalid_argument& ex) {
       out.error = std::string("cannot fly the design: ") + ex.what();
       return out;
@@ -288,6 +291,19 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o, const design:
   if (o.max_evaluations > 0) t.inner.max_evaluations = o.max_evaluations;
   // Every output path is checked before any work: a bad one is exit 2 with nothing computed.
   CheckOutputPaths(config, o);
+  if (!config.flight_reference.empty() && !o.skip_flights) {
+    const sim::AirframeEntry* ref = sim::FindAirframe(config.flight_reference);
+    const int rotors = config.has_airframe ? config.airframe.num_rotors() : 0;
+    if (ref == nullptr) {
+      throw io::InputError(config.file, config.flight_reference_line, "flight_reference",
+                           config.flight_reference, "the simulator has no such header (generated/)");
+    }
+    if (config.has_airframe && ref->num_rotors != rotors) {
+      throw io::InputError(config.file, config.flight_reference_line, "flight_reference",
+                           config.flight_reference,
+                           fmt::format("has {} rotors, the airframe {}", ref->num_rotors, rotors));
+    }
+  }
   if (!o.quiet) t.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   const design::SynthesisResult s = design::Synthesize(config, t, tune);
   design::Evaluation e = design::EvaluateDesign(config, s.schedule);

@@ -161,20 +161,42 @@ DesignConfig ParseDesignConfig(const io::Node& root) {
   const std::string& path = root.file();
   root.ExpectOnlyKeys({"name", "description", "requirements", "gravity", "command_filter_tau",
                        "motor_tau", "design_gammas", "table_gammas", "loops", "airframe", "synthesis",
-                       "output"});
+                       "output", "flight_reference"});
   DesignConfig c;
   c.file = path;
   c.name = root["name"].AsString();
   const io::Node req = root["requirements"];
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
-  if (req.AsString().empty()) req.Fail("empty requirements file name");
-  c.requirements_path = (base / req.AsString()).lexically_normal().string();
-  std::error_code ec;
-  if (!std::filesystem::exists(c.requirements_path, ec)) req.Fail("requirements file not found");
-  if (!std::filesystem::is_regular_file(c.requirements_path, ec)) {
-    req.Fail("requirements file is not a regular file");
+  // One file, or a list of files whose requirements are taken together (in order; an id may
+  // appear only once over all of them).
+  std::vector<io::Node> req_files;
+  if (req.IsSequence()) {
+    if (req.size() == 0) req.Fail("expected at least one requirements file");
+    for (std::size_t i = 0; i < req.size(); ++i) req_files.push_back(req.At(i));
+  } else {
+    req_files.push_back(req);
   }
-  c.requirements = LoadRequirements(c.requirements_path);
+  std::set<std::string> ids;
+  for (const io::Node& f : req_files) {
+    if (f.AsString().empty()) f.Fail("empty requirements file name");
+    const std::string file = (base / f.AsString()).lexically_normal().string();
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) f.Fail("requirements file not found");
+    if (!std::filesystem::is_regular_file(file, ec)) f.Fail("requirements file is not a regular file");
+    RequirementSet set = LoadRequirements(file);
+    for (const auto& r : set.requirements) {
+      if (!ids.insert(r.id).second) {
+        f.Fail("requirement id \"" + r.id + "\" of this file is also in an earlier one");
+      }
+    }
+    c.requirements_paths.push_back(file);
+    if (c.requirements_paths.size() == 1) {
+      c.requirements = std::move(set);
+    } else {
+      c.requirements.name += " + " + set.name;
+      for (auto& r : set.requirements) c.requirements.requirements.push_back(std::move(r));
+    }
+  }
   if (const auto g = root.Optional("gravity")) {
     c.gravity = g->AsPositiveDouble();
     // The loop models use g as a gain (eq. 9: xddot = g theta); no planet has 100 m/s^2.
@@ -216,6 +238,11 @@ DesignConfig ParseDesignConfig(const io::Node& root) {
       if (v < 0 || v > 20) ls->Fail("lexicographic_stages must be between 0 and 20");
       c.lexicographic_stages = static_cast<int>(v);
     }
+  }
+  if (const auto r = root.Optional("flight_reference")) {
+    c.flight_reference = r->AsString();
+    c.flight_reference_line = r->line();
+    if (c.flight_reference.empty()) r->Fail("empty header name");
   }
   if (const auto o = root.Optional("output")) {
     o->ExpectOnlyKeys({"header", "report"});

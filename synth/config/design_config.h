@@ -3,7 +3,8 @@
 // surfaces, and the fault levels to design for. Schema (all keys checked):
 //
 //   name: hexa
-//   requirements: ../requirements/medium_multicopter.yaml   # relative to this file
+//   requirements: ../requirements/medium_multicopter.yaml   # relative to this file; or a list
+//                                                           # of files, requirements in order
 //   gravity: 9.81                         # optional (m/s^2)
 //   command_filter_tau: 0                 # optional (s); 0 = no command filter in the models
 //   motor_tau: 0                          # optional (s); 0 = no motor lag in the models
@@ -12,6 +13,8 @@
 //   airframe: airframes/firefly_npnpnp.yaml   # optional for `evaluate`, needed for a header:
 //                                         # a file (relative to this one) or an inline mapping
 //   synthesis: {starts: 3, seed: 1, lexicographic_stages: 4}   # optional tuner options
+//   flight_reference: paper_hexa          # optional: the simulator's header that the flight
+//                                         # verification compares with (default paper_<name>)
 //   output:                               # optional; paths relative to this file
 //     header: ../generated/hexa.hpp       #   the generated C++ header
 //     report: ../out/hexa/report.json     #   the JSON report
@@ -68,7 +71,7 @@ struct LoopConfig {
 struct DesignConfig {
   std::string file;
   std::string name;
-  std::string requirements_path;  // resolved against the config's folder
+  std::vector<std::string> requirements_paths;  // resolved against the config's folder
   RequirementSet requirements;
   double gravity = 9.81;
   double command_filter_tau = 0.0;
@@ -81,6 +84,8 @@ struct DesignConfig {
   int starts = 3;               // random starts per loop
   std::uint64_t seed = 1;
   int lexicographic_stages = 4;  // stages after the min-max one (synth/tuner/tuner.h); 0: off
+  std::string flight_reference;  // empty: paper_<name> when the simulator has it
+  int flight_reference_line = 0;
   std::string header_path;      // resolved; empty: no header
   std::string report_path;      // resolved; empty: no report file
 

@@ -109,7 +109,7 @@ TEST(FlightVerification, WithoutAReferenceTheFlightsAreReported) {
   EXPECT_TRUE(out.flights->reference.empty());
   EXPECT_TRUE(out.flights->reference_runs.empty());
   EXPECT_EQ(out.flights->comparison.design_survived, 39);
-  EXPECT_NE(out.flights->verdict.find("no reference header paper_hexa_custom"), std::string::npos);
+  EXPECT_NE(out.flights->verdict.find("no reference: the simulator has no paper_hexa_custom"), std::string::npos);
 }
 
 }  // namespace
