@@ -57,9 +57,11 @@ TEST_P(FlightAcceptance, TunedGainsFlyAtLeastAsWellAsThePapers) {
   EXPECT_LE(c.design_mean_max_error_m, k.bound * c.reference_mean_max_error_m);
 }
 
-// No worse than the paper's gains everywhere, 0.9 times theirs on the paper's hexacopter.
+// No worse than the paper's gains everywhere, 0.9 times theirs on the paper's hexacopter, and
+// half of theirs for the alternative design with K_0 free (models/hexa_free_k0.yaml).
 INSTANTIATE_TEST_SUITE_P(Airframes, FlightAcceptance,
                          ::testing::Values(Case{"hexa", "paper_hexa", 0.9},
+                                           Case{"hexa_free_k0", "paper_hexa", 0.5},
                                            Case{"hexa_nnppnp", "paper_hexa_nnppnp", 1.0},
                                            Case{"quad", "paper_quad", 1.0},
                                            Case{"quad_x", "paper_quad_x", 1.0},
