@@ -69,12 +69,25 @@ void SchurEigenvalues(const Eigen::MatrixXd& T, std::vector<std::complex<double>
 // Evaluates w -> sigma_max(G(j clamp(w, low, high))) with one workspace, counting calls. The
 // clamp restricts every search to the frequency band: outside it the function takes its edge
 // values, so its supremum is the supremum over the band.
+// A frequency where jw I - A is numerically singular (FrequencyResponse refuses it): a pole
+// within rounding of the axis although the stability test passed. sigma_max is unbounded to
+// working precision there, so the norm is reported as +infinity at that frequency (an upper
+// bound, never a value below the true norm).
+struct PoleOnAxis {
+  double w;
+};
+
 class Gain {
  public:
   Gain(const FrequencyResponse& fr, double low, double high) : fr_(fr), low_(low), high_(high) {}
   double operator()(double w) {
     ++evaluations_;
-    return fr_.MaxSingularValue(std::clamp(w, low_, high_), ws_);
+    const double wc = std::clamp(w, low_, high_);
+    try {
+      return fr_.MaxSingularValue(wc, ws_);
+    } catch (const std::invalid_argument&) {
+      throw PoleOnAxis{wc};
+    }
   }
   int evaluations() const { return evaluations_; }
 
@@ -300,6 +313,12 @@ void SquaredHamiltonianEigenvalues(const Eigen::MatrixXd& F, const LowRank& lr, 
 
 }  // namespace
 
+namespace {
+HinfNormResult LevelSets(const FrequencyResponse& fr, const std::vector<std::complex<double>>& poles,
+                         double sigma_d, double min_abs, const HinfNormOptions& options,
+                         Gain& gain);
+}  // namespace
+
 HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
   if (const std::string problem = sys.Validate(); !problem.empty()) {
     throw std::invalid_argument("HinfNorm: " + problem);
@@ -317,7 +336,6 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
     o << "HinfNorm: need 0 <= frequency_low < frequency_high, got " << low << " and " << high;
     throw std::invalid_argument(o.str());
   }
-  const bool to_infinity = std::isinf(high);
   const Eigen::Index n = sys.A.rows();
   // Static gain: G(s) = D everywhere; the supremum is attained at w = 0 (and everywhere).
   const double sigma_d = MaxSingularValue(Eigen::MatrixXcd(sys.D.cast<std::complex<double>>()));
@@ -325,9 +343,6 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
 
   const FrequencyResponse fr(sys);  // balanced Hessenberg realisation (H_A, B_h, C_h, D)
   const Eigen::MatrixXd& a = fr.hessenberg();
-  const Eigen::MatrixXd& b = fr.input_matrix();
-  const Eigen::MatrixXd& c = fr.output_matrix();
-  const Eigen::MatrixXd& d = fr.feedthrough();
 
   // Poles: real Schur form of the (already Hessenberg) A, eigenvalues only.
   Eigen::RealSchur<Eigen::MatrixXd> schur_a(n);
@@ -346,9 +361,30 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
   }
   if (max_re >= -1000.0 * kEps * max_abs) return {kInf, kNaN, false, 0, true};
 
+  Gain gain(fr, low, high);
+  try {
+    return LevelSets(fr, poles, sigma_d, min_abs, options, gain);
+  } catch (const PoleOnAxis& p) {
+    return {kInf, p.w, true, 0, true, gain.evaluations()};
+  }
+}
+
+namespace {
+
+// Steps 1-4 of HinfNorm on its balanced Hessenberg realisation `fr` with the poles of A.
+HinfNormResult LevelSets(const FrequencyResponse& fr, const std::vector<std::complex<double>>& poles,
+                         double sigma_d, double min_abs, const HinfNormOptions& options,
+                         Gain& gain) {
+  const double tol = options.relative_tolerance;
+  const double low = options.frequency_low, high = options.frequency_high;
+  const bool to_infinity = std::isinf(high);
+  const Eigen::Index n = fr.hessenberg().rows();
+  const Eigen::MatrixXd& a = fr.hessenberg();
+  const Eigen::MatrixXd& b = fr.input_matrix();
+  const Eigen::MatrixXd& c = fr.output_matrix();
+  const Eigen::MatrixXd& d = fr.feedthrough();
   // Step 1: lower bound from D (w = inf; only when the band reaches infinity), DC (the low
   // band edge), the high band edge and the pole test frequencies (clamped into the band).
-  Gain gain(fr, low, high);
   Point best = to_infinity ? Point{kInf, sigma_d} : Point{high, gain(high)};
   double best_h = 0.0;  // bracket half-width for the local refinement at best.w
   if (const double g0 = gain(0.0); g0 > best.f) best = {0.0, g0};
@@ -453,5 +489,7 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
   const double peak = std::isinf(best.w) ? best.w : std::clamp(best.w, low, high);
   return {best.f, peak, true, iterations, converged, gain.evaluations()};
 }
+
+}  // namespace
 
 }  // namespace ftc::lti

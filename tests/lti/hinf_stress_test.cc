@@ -213,5 +213,50 @@ TEST(HinfStress, PolesNearTheAxisAndPeaksAtExtremeFrequencies) {
   }
 }
 
+// A pole within rounding of the axis: a closed loop the tuner met mid-search (an x-pitch goal
+// plant with motor lag and a second-order Pade hold of 0.5 ms, so ||A|| near 5e7 after the
+// hold's c0 = 12 / tau^2). Its slowest mode -1.38e-7 +- 1.8343j passes the stability test
+// (Re < -1000 eps max|lambda| = -2.2e-8), but jw I - A is numerically singular at the mode
+// (an LU pivot below n eps (||H||_1 + w)), so sigma_max cannot be evaluated there: the norm is
+// unbounded to working precision and must come back as +infinity at that frequency, not as
+// an error and never as a finite value. (It used to throw and end `ftcsynth --config` with an
+// internal error.)
+TEST(HinfStress, PoleWithinRoundingOfTheAxisGivesInfinity) {
+  Eigen::MatrixXd A(11, 11), B(11, 1), C(1, 11), D(1, 1);
+  A << -80.0, 0, 0, -1509.321573737823, -1597.254017680292, -5746.507593946367, -1409.699215276653, 3767.517522971445, 0, 0, 0,  //
+      0, 0, 1.0, 0, 0, 0, 0, 0, 0, 0, 0,  //
+      1.0, -48000000.0, -12000.0, 0, 0, 0, 0, 0, 0, 0, 0,  //
+      0, 0, 0, 0, 1.0, 0, 0, 0, 0, 0, 0,  //
+      0, 0, 0, 0, 0, 9.81, 0, 0, 0, 0, 0,  //
+      0, 0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0,  //
+      0.19999999999999996, 0, -4799.999999999999, 0, 0, 0, 0, 0, 0, 0, 0,  //
+      0, 0, 0, -1.0, 0, 0, 0, 0, 0, 0, 0,  //
+      0, 0, 0, 125000.0, 0, 0, 0, 0, -100.0, 0, 0,  //
+      0, 0, 0, 250000.0, 0, 0, 0, 0, -180.0, -100.0, 0,  //
+      0, 0, 0, 500000.0, 0, 0, 0, 0, -360.0, -180.0, -100000.0;
+  B << 0, 0, 0, 0, 0, 0, 0, -1, 0, 0, 0;
+  C << 0, 0, 0, 1000000.0, 0, 0, 0, 0, -720.0, -360.0, -199980.0;
+  D << 0;
+  const StateSpace sys = StateSpace::Make(A, B, C, D);
+  const double w0 = 1.834272050397773;
+  const FrequencyResponse fr(sys);
+  bool singular = false;
+  try {
+    (void)fr.MaxSingularValue(w0);
+  } catch (const std::invalid_argument&) {
+    singular = true;
+  }
+  ASSERT_TRUE(singular) << "the case no longer reaches the singular path";
+  for (bool square_reduced : {true, false}) {
+    HinfNormOptions o;
+    o.square_reduced = square_reduced;
+    const HinfNormResult r = HinfNorm(sys, o);
+    EXPECT_TRUE(r.stable);
+    EXPECT_TRUE(std::isinf(r.norm)) << r.norm;
+    EXPECT_GT(r.peak_frequency, 0.0);
+    EXPECT_TRUE(std::isfinite(r.peak_frequency));
+  }
+}
+
 }  // namespace
 }  // namespace ftc::lti
