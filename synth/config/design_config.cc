@@ -161,7 +161,7 @@ DesignConfig ParseDesignConfig(const io::Node& root) {
   const std::string& path = root.file();
   root.ExpectOnlyKeys({"name", "description", "requirements", "gravity", "command_filter_tau",
                        "motor_tau", "design_gammas", "table_gammas", "loops", "airframe", "synthesis",
-                       "output", "flight_reference"});
+                       "output", "flight_reference", "control_period", "hold_approximation"});
   DesignConfig c;
   c.file = path;
   c.name = root["name"].AsString();
@@ -211,6 +211,21 @@ DesignConfig ParseDesignConfig(const io::Node& root) {
     c.motor_tau = t->AsNonNegativeDouble();
     // The rotor speed lag (RotorS: 0.0125 s); slower than 1 s is no motor.
     if (c.motor_tau > 1.0) t->Fail("motor_tau must be at most 1 s");
+  }
+  if (const auto t = root.Optional("control_period")) {
+    c.control_period = t->AsNonNegativeDouble();
+    // The runtime runs at 100 Hz or faster on any autopilot; 0.1 s is no flight controller.
+    if (c.control_period > 0.1) t->Fail("control_period must be at most 0.1 s");
+  }
+  if (const auto h = root.Optional("hold_approximation")) {
+    const std::string v = h->AsString();
+    if (v == "pade1") {
+      c.hold_pade_order = 1;
+    } else if (v == "pade2") {
+      c.hold_pade_order = 2;
+    } else {
+      h->Fail("expected pade1 or pade2");
+    }
   }
   c.design_gammas = GammaList(root["design_gammas"], false);
   c.table_gammas = {0.0, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1.0};

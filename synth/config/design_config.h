@@ -8,6 +8,8 @@
 //   gravity: 9.81                         # optional (m/s^2)
 //   command_filter_tau: 0                 # optional (s); 0 = no command filter in the models
 //   motor_tau: 0                          # optional (s); 0 = no motor lag in the models
+//   control_period: 0                     # optional (s); the runtime's period: its hold as a
+//   hold_approximation: pade2             #   Pade delay of T/2 (pade1 | pade2); 0 = continuous
 //   design_gammas: {from: 0, to: 0.8, count: 17}   # or a list; each in [0, 1)
 //   table_gammas: [0, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1]  # optional: Table 3 columns, in [0, 1]
 //   airframe: airframes/firefly_npnpnp.yaml   # optional for `evaluate`, needed for a header:
@@ -32,7 +34,8 @@
 //
 // nominal_poles fixes K_0 to the gains that place the poles of the integral-augmented loop
 // plant (the paper, section 3.1). Every problem is an io::InputError with file, line and key.
-// Ranges: gravity in (0, 100] m/s^2; command_filter_tau and motor_tau in [0, 1] s; design gammas in [0, 1)
+// Ranges: gravity in (0, 100] m/s^2; command_filter_tau and motor_tau in [0, 1] s;
+// control_period in [0, 0.1] s; design gammas in [0, 1)
 // (gamma = 1 is a total loss of the loop's effectiveness), table gammas in [0, 1]; fixed gains
 // and start values |K| <= kMaxGainMagnitude (gains_file.h); nominal poles stable with |p| in
 // [1e-6, 1e4] rad/s. The requirements and airframe files are checked by their own readers and
@@ -76,6 +79,8 @@ struct DesignConfig {
   double gravity = 9.81;
   double command_filter_tau = 0.0;
   double motor_tau = 0.0;
+  double control_period = 0.0;
+  int hold_pade_order = 2;
   std::vector<double> design_gammas;
   std::vector<double> table_gammas;
   std::vector<LoopConfig> loops;
@@ -90,7 +95,7 @@ struct DesignConfig {
   std::string report_path;      // resolved; empty: no report file
 
   multicopter::LoopModelOptions ModelOptions() const {
-    return {gravity, command_filter_tau, motor_tau};
+    return {gravity, command_filter_tau, motor_tau, control_period, hold_pade_order};
   }
 };
 

@@ -73,6 +73,12 @@ lti::Interconnection BuildLoopModel(LoopKind kind, double gamma, const LoopModel
   if (!(options.motor_tau >= 0.0)) {
     throw std::invalid_argument("BuildLoopModel: motor time constant must be >= 0");
   }
+  if (!(options.control_period >= 0.0)) {
+    throw std::invalid_argument("BuildLoopModel: control period must be >= 0");
+  }
+  if (options.hold_pade_order != 1 && options.hold_pade_order != 2) {
+    throw std::invalid_argument("BuildLoopModel: hold Pade order must be 1 or 2");
+  }
   const int n = LoopStateCount(kind);
   const auto I1 = Eigen::MatrixXd::Identity(1, 1);
   std::vector<lti::Block> blocks;
@@ -93,7 +99,29 @@ lti::Interconnection BuildLoopModel(LoopKind kind, double gamma, const LoopModel
   };
   lag("command_filter", options.command_filter_tau, "u_d", "u_f");
   lag("motor", options.motor_tau, "u_f", "u_m");
-  blocks.push_back(lti::GainBlock("fault", Eigen::MatrixXd::Constant(1, 1, 1.0 - gamma), {"u_m"},
+  // The hold's delay tau = T/2 as an all-pass Pade approximant (loop_model.h).
+  const double tau = 0.5 * options.control_period;
+  if (tau > 0.0 && options.hold_pade_order == 1) {
+    // (p - s)/(p + s) = -1 + 2p/(s + p), p = 2/tau.
+    const double p = 2.0 / tau;
+    blocks.push_back(lti::MakeBlock(
+        "hold",
+        lti::StateSpace::Make(Eigen::MatrixXd::Constant(1, 1, -p), Eigen::MatrixXd::Constant(1, 1, p),
+                              Eigen::MatrixXd::Constant(1, 1, 2.0), Eigen::MatrixXd::Constant(1, 1, -1.0)),
+        {"u_m"}, {"u_h"}));
+  } else if (tau > 0.0) {
+    // (s^2 - c1 s + c0)/(s^2 + c1 s + c0) = 1 - 2 c1 s/(s^2 + c1 s + c0), c1 = 6/tau,
+    // c0 = 12/tau^2; controllable canonical form.
+    const double c1 = 6.0 / tau, c0 = 12.0 / (tau * tau);
+    Eigen::MatrixXd A(2, 2), B(2, 1), C(1, 2);
+    A << 0.0, 1.0, -c0, -c1;
+    B << 0.0, 1.0;
+    C << 0.0, -2.0 * c1;
+    blocks.push_back(lti::MakeBlock("hold", lti::StateSpace::Make(A, B, C, I1), {"u_m"}, {"u_h"}));
+  } else {
+    blocks.push_back(lti::GainBlock("hold", I1, {"u_m"}, {"u_h"}));
+  }
+  blocks.push_back(lti::GainBlock("fault", Eigen::MatrixXd::Constant(1, 1, 1.0 - gamma), {"u_h"},
                                   {"u_p"}));
   blocks.push_back(lti::MakeBlock("plant", LoopPlant(kind, options.gravity), {"u_p"}, {"xs"}));
   Eigen::MatrixXd pick_y = Eigen::MatrixXd::Zero(1, n);

@@ -16,7 +16,15 @@
 //                                  tau = 0.01 s in the paper, section 3.4; identity when off)
 //   "u_m" = motor("u_f")         (optional first-order motor lag 1/(tau_m s + 1): the rotors'
 //                                  speed lag seen by the virtual input; identity when off)
-//   plant input = (1 - gamma) "u_m"   ->  states "xs(1..n)",  "y" = xs(1)
+//   "u_h" = hold("u_m")          (optional sample-and-hold of the runtime's control period T:
+//                                  a zero-order hold delays by T/2 on average, modelled as the
+//                                  Pade approximant of exp(-s T/2), first order
+//                                  (1 - s tau/2) / (1 + s tau/2) or second order
+//                                  (1 - s tau/2 + (s tau)^2/12) / (1 + s tau/2 + (s tau)^2/12),
+//                                  tau = T/2: phase error against exp(-s T/2) at w T = 1 of
+//                                  0.58 deg (order 1) and 0.0025 deg (order 2), at w T = 0.1
+//                                  6e-4 and 2.5e-8 deg; identity when T = 0)
+//   plant input = (1 - gamma) "u_h"   ->  states "xs(1..n)",  "y" = xs(1)
 //   "y_m" = "y" + "n"            (measurement noise on the regulated output)
 //   "e" = "r" - "y_m" - "n_e",  "e_I" = integral of "e"   (the integral state, section 3.1;
 //                                 "n_e" is noise on the tracking-error measurement only:
@@ -44,6 +52,8 @@ struct LoopModelOptions {
   double command_filter_tau = 0.0;  // seconds; 0 = no filter
   double motor_tau = 0.0;           // seconds; 0 = no motor lag (the rotor speed lag, as a
                                     // first-order lag 1/(tau s + 1) of the virtual input)
+  double control_period = 0.0;      // seconds; 0 = continuous control (no sample-and-hold)
+  int hold_pade_order = 2;          // 1 or 2: the Pade approximant of the hold's delay T/2
 };
 
 // "x_pitch", "y_roll", "z", "psi".

@@ -1,5 +1,6 @@
 // The loop models of eqs. (8)-(9) against their transfer functions written out, with the
-// optional command filter and motor lag, and the signals and analysis points requirements use.
+// optional command filter, motor lag and sample-and-hold, and the signals and analysis points
+// requirements use.
 #include "synth/multicopter/loop_model.h"
 
 #include <gtest/gtest.h>
@@ -27,6 +28,41 @@ TEST(LoopModel, XPitchInputToPositionWithFilterAndMotorLag) {
     const cd got = fr.AtFrequency(w)(0, 0);
     EXPECT_LT(std::abs(got - expected), kTransferTol * std::abs(expected)) << w;
   }
+}
+
+// The hold of the control period T: the Pade approximants of exp(-s T/2) written out, and
+// their phase against the exact delay (the errors of loop_model.h).
+TEST(LoopModel, SampleHoldIsThePadeApproximantOfHalfThePeriod) {
+  const double g = 9.81, T = 0.01, tau = T / 2.0;
+  for (int order : {1, 2}) {
+    LoopModelOptions o;
+    o.gravity = g;
+    o.control_period = T;
+    o.hold_pade_order = order;
+    const lti::Interconnection m = BuildLoopModel(LoopKind::kZ, 0.0, o);
+    EXPECT_EQ(m.System().nx(), 2 + 1 + order);
+    const lti::FrequencyResponse fr(m.IoTransfer({kControlSignal}, {"y"}));
+    for (double w : {0.1, 10.0, 100.0, 1000.0}) {
+      const cd s(0.0, w), st = s * tau;
+      const cd pade = order == 1 ? (1.0 - st / 2.0) / (1.0 + st / 2.0)
+                                 : (1.0 - st / 2.0 + st * st / 12.0) / (1.0 + st / 2.0 + st * st / 12.0);
+      const cd expected = pade / (s * s);
+      const cd got = fr.AtFrequency(w)(0, 0);
+      EXPECT_LT(std::abs(got - expected), kTransferTol * std::abs(expected)) << order << " " << w;
+      EXPECT_NEAR(std::abs(got * s * s), 1.0, kTransferTol);  // all-pass
+      // Phase against exp(-j w tau) at w T = 1 (w = 100): 0.58 deg (order 1), 0.0025 deg (2).
+      if (w == 100.0) {
+        const double err_deg = std::abs(std::arg(got * s * s) + w * tau) * 180.0 / 3.141592653589793;
+        EXPECT_NEAR(err_deg, order == 1 ? 0.5754 : 0.00245, order == 1 ? 1e-3 : 1e-5) << order;
+      }
+    }
+  }
+  LoopModelOptions bad;
+  bad.control_period = -0.001;
+  EXPECT_THROW(BuildLoopModel(LoopKind::kZ, 0.0, bad), std::invalid_argument);
+  bad.control_period = 0.001;
+  bad.hold_pade_order = 3;
+  EXPECT_THROW(BuildLoopModel(LoopKind::kZ, 0.0, bad), std::invalid_argument);
 }
 
 TEST(LoopModel, LagsOffAreIdentities) {
