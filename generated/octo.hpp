@@ -2,7 +2,7 @@
 //
 // The airframe header of config 'octo' for the ftc runtime: the shape of
 // runtime/include/ftc/airframe_contract.h. Resolved-input SHA-256:
-//   398f345e25629341882a9d15b0636aa9a517cd461bc825296896e4294cdc8366
+//   5c1fe68fb85ac2f035224030961de004fe8a98fad96256d5e99e83f6891a5cee
 // No timestamp: the same input gives the same bytes. Numbers are shortest round-trip.
 #pragma once
 
@@ -11,7 +11,7 @@ namespace octo {
 
 struct Airframe {
   static constexpr char kName[] = "octo";
-  static constexpr char kSourceHash[] = "398f345e25629341882a9d15b0636aa9a517cd461bc825296896e4294cdc8366";
+  static constexpr char kSourceHash[] = "5c1fe68fb85ac2f035224030961de004fe8a98fad96256d5e99e83f6891a5cee";
   // --- rigid body (eqs. 6-7: Upsilon_0 = diag(kMass, kInertia)) ---
   static constexpr int kNumRotors = 8;
   static constexpr double kMass = 2.5;  // kg
@@ -113,23 +113,23 @@ struct Airframe {
   static constexpr int kXPitchDegree = 2;  // columns: Kx Kxdot Ktheta Kq Kix, scheduled by gamma_M
   static constexpr double kXPitchGains[kXPitchDegree + 1][5] = {
       {30.009441896024256, 17.714475025484106, 56.2599999999998, 9.899999999999974, 24.45084734964305},
-      {110.62265877121523, 75.79860784589067, 255.3623465287871, 46.94003128268718, 61.622873897844926},
-      {102.54977686926155, 50.99076686345312, 133.62682050565385, 15.417493876957193, 103.77022563283244},
+      {259.45038496514246, 137.98393788340996, 366.03078264214633, 50.263676362546406, 196.55287518441077},
+      {81.41216067218531, 64.38756852193787, 237.05381675623426, 39.63110737365365, 65.70864960576483},
   };
   static constexpr int kYRollDegree = 1;  // columns: Ky Kydot Kphi Kp Kiy, scheduled by gamma_L
   static constexpr double kYRollGains[kYRollDegree + 1][5] = {
       {-27.6, -15.4, 51.0, 9.3, -21.4},
-      {-278.0998429906906, -170.59643610134472, 500.3153209516668, 73.42838103812525, -199.0624347253372},
+      {-510.76543321166434, -280.0978708358709, 746.354563537156, 85.02412640926106, -377.9351864754609},
   };
   static constexpr int kZDegree = 1;  // columns: Kz Kzdot Kiz, scheduled by gamma_T
   static constexpr double kZGains[kZDegree + 1][3] = {
       {9.6, 4.4, 8.0},
-      {118.52150941461646, 45.10859742144244, 93.00665654952677},
+      {135.3314785329967, 47.93093247762034, 111.47585827703504},
   };
   static constexpr int kPsiDegree = 1;  // columns: Kpsi Kr Kipsi, scheduled by gamma_N
   static constexpr double kPsiGains[kPsiDegree + 1][3] = {
       {5.1, 3.2, 3.2},
-      {228.4984445090694, 81.09008845286397, 178.19151514118036},
+      {123.92371895692037, 43.766005591876784, 106.55427033872782},
   };
   // --- MRAC adaptation (eq. 23 corrected, mrac.h): diag(Gamma), projection bound ---
   static constexpr double kMracGamma[4] = {10.0, 1.0, 1.0, 10.0};

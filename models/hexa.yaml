@@ -11,6 +11,8 @@ output:
   report: ../out/hexa/report.json
 gravity: 9.81
 command_filter_tau: 0
+motor_tau: 0.0125       # the rotors' speed lag (the airframe's motor_time_constant): the designs
+                        # that model it fly better in every airframe's fault set (docs/designs.md)
 design_gammas: {from: 0, to: 0.8, count: 17}
 table_gammas: [0, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1]
 loops:

@@ -17,7 +17,9 @@ const std::string kRoot = FTC_SOURCE_DIR;
 class PaperEvaluation : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
+    // The paper's own models (eqs. 8-9: models/hexa.yaml without its motor lag).
     config_ = new config::DesignConfig(config::LoadDesignConfig(kRoot + "/models/hexa.yaml"));
+    config_->motor_tau = 0.0;
     gains_ = new control::GainSchedule(config::LoadGainsFile(kRoot + "/models/paper_gains.yaml"));
     x_ = new LoopEvaluation(
         EvaluateLoop(BuildLoopDesign(*config_, config_->loops[0]), *gains_->Find("x_pitch"),

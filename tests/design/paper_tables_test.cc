@@ -1,7 +1,8 @@
 // The paper's Tables 2 and 3 (x-pitch), reproduced by scoring its published gains
 // (models/paper_gains.yaml) against its requirements as systune read them
 // (requirements/medium_multicopter.yaml, docs/goals.md "Readings") on its own loop models
-// (eqs. 8-9: no motor lag, no command filter, continuous time; models/hexa.yaml).
+// (eqs. 8-9: no motor lag, no command filter, continuous time: models/hexa.yaml with its
+// motor lag removed).
 //
 // Tolerances: Table 2 within 0.05 and Table 3's rows within 0.1 (the paper prints two digits
 // from gains printed to one decimal; our K_0 is placed exactly at the nominal poles). The
@@ -25,7 +26,11 @@ constexpr double kTable3Tol = 0.1;
 
 const Evaluation& PaperScores() {
   static const Evaluation e = [] {
-    const config::DesignConfig config = config::LoadDesignConfig(kRoot + "/models/hexa.yaml");
+    config::DesignConfig config = config::LoadDesignConfig(kRoot + "/models/hexa.yaml");
+    // The paper's own models (eqs. 8-9), whatever the committed design adds to them.
+    config.command_filter_tau = 0.0;
+    config.motor_tau = 0.0;
+    config.control_period = 0.0;
     const control::GainSchedule gains = config::LoadGainsFile(kRoot + "/models/paper_gains.yaml");
     return EvaluateDesign(config, gains);
   }();

@@ -20,8 +20,16 @@ namespace {
 
 const std::string kRoot = FTC_SOURCE_DIR;
 
+// The paper's models (models/hexa.yaml without its motor lag): with zero gains the closed loop
+// is then a chain of integrators, upper triangular, whose eigenvalues come out exactly 0 (with
+// the lag's pole coupled in, the defective eigenvalue 0 of multiplicity 5 is computed only to
+// about (eps |A|)^(1/5)).
 struct Fixture {
-  config::DesignConfig config = config::LoadDesignConfig(kRoot + "/models/hexa.yaml");
+  config::DesignConfig config = [] {
+    config::DesignConfig c = config::LoadDesignConfig(kRoot + "/models/hexa.yaml");
+    c.motor_tau = 0.0;
+    return c;
+  }();
   control::GainSchedule paper = config::LoadGainsFile(kRoot + "/models/paper_gains.yaml");
 };
 

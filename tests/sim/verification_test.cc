@@ -82,7 +82,10 @@ TEST(Verification, Case3FtcVersusFtcMrac) {
   EXPECT_LT(ftc.rms_contour_error_m, nom.rms_contour_error_m);
   EXPECT_FALSE(ftc.crashed) << "FTC alone does not hold case 3 on this airframe";
   EXPECT_FALSE(mrac.crashed);
-  EXPECT_LT(mrac.rms_position_error_m, ftc.rms_position_error_m);
+  // The time-referenced RMS is the position loop's lag on the circle (1.1 m), which the
+  // adaptation does not change: the two agree within 0.1 %; the adaptation's gain is on the
+  // contour.
+  EXPECT_NEAR(mrac.rms_position_error_m, ftc.rms_position_error_m, 1e-3 * ftc.rms_position_error_m);
   EXPECT_LT(mrac.rms_contour_error_m, ftc.rms_contour_error_m);
 }
 
