@@ -13,9 +13,19 @@ namespace {
 
 const std::string kConfig = std::string(FTC_SOURCE_DIR) + "/models/hexa.yaml";
 
+// The paper's problem: models/hexa.yaml on the paper's own loop models (eqs. 8-9), i.e. without
+// the motor lag the committed design adds (docs/designs.md).
+ftc::config::DesignConfig PaperProblem() {
+  ftc::config::DesignConfig config = ftc::config::LoadDesignConfig(kConfig);
+  config.command_filter_tau = 0.0;
+  config.motor_tau = 0.0;
+  config.control_period = 0.0;
+  return config;
+}
+
 // The paper's problem with `models` design points in [0, 0.8] and `points` grid frequencies.
 void BM_PaperSynthesis(benchmark::State& state) {
-  ftc::config::DesignConfig config = ftc::config::LoadDesignConfig(kConfig);
+  ftc::config::DesignConfig config = PaperProblem();
   const int models = static_cast<int>(state.range(0));
   config.design_gammas.clear();
   for (int k = 0; k < models; ++k) config.design_gammas.push_back(0.8 * k / (models - 1));
@@ -35,10 +45,29 @@ void BM_PaperSynthesis(benchmark::State& state) {
 }
 BENCHMARK(BM_PaperSynthesis)->Arg(17)->Arg(33)->Arg(65)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The committed design (models/hexa.yaml as it is: the paper's problem on loop models with the
+// rotors' speed lag, one more state per loop model).
+void BM_CommittedHexaSynthesis(benchmark::State& state) {
+  const ftc::config::DesignConfig config = ftc::config::LoadDesignConfig(kConfig);
+  ftc::tuner::TunerOptions options;
+  options.random_starts = config.starts;
+  options.seed = config.seed;
+  options.lexicographic_stages = config.lexicographic_stages;
+  double worst = 0.0;
+  for (auto _ : state) {
+    const ftc::design::SynthesisResult r = ftc::design::Synthesize(config, options);
+    worst = 0.0;
+    for (const auto& l : r.loops) worst = std::max(worst, l.result.certified.worst_soft);
+    benchmark::DoNotOptimize(r.schedule.loops.data());
+  }
+  state.counters["worst_soft"] = worst;
+}
+BENCHMARK(BM_CommittedHexaSynthesis)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // The cost of the lexicographic stages (synth/tuner/tuner.h): the paper's problem (17 models)
 // with 0 (plain min-max, as systune), 1, 2 and 4 stages after the min-max one.
 void BM_PaperSynthesisStages(benchmark::State& state) {
-  const ftc::config::DesignConfig config = ftc::config::LoadDesignConfig(kConfig);
+  const ftc::config::DesignConfig config = PaperProblem();
   ftc::tuner::TunerOptions options;
   options.random_starts = config.starts;
   options.seed = config.seed;
@@ -64,7 +93,7 @@ BENCHMARK(BM_PaperSynthesisStages)->Arg(0)->Arg(1)->Arg(2)->Arg(4)->Unit(benchma
 
 // One loop (x-pitch) with a denser or sparser starting grid.
 void BM_XPitchGrid(benchmark::State& state) {
-  ftc::config::DesignConfig config = ftc::config::LoadDesignConfig(kConfig);
+  ftc::config::DesignConfig config = PaperProblem();
   config.loops.resize(1);
   const int points = static_cast<int>(state.range(0));
   ftc::tuner::TunerOptions options;
