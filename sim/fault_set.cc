@@ -1,17 +1,15 @@
 #include "sim/fault_set.h"
 
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
+
+#include "synth/io/json.h"
 
 namespace ftc::sim {
 namespace {
 
-std::string Level(double lae) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%g", lae);
-  return buf;
-}
+// Fault levels in scenario names: shortest round-trip ("0.3", "0.95").
+std::string Level(double lae) { return io::FormatDouble(lae); }
 
 Scenario Base(const std::string& airframe, const std::string& name) {
   Scenario s;
