@@ -168,9 +168,12 @@ void FrequencyResponse::EvaluateInto(std::complex<double> s, Workspace& ws) cons
 }
 
 Eigen::MatrixXcd FrequencyResponse::At(std::complex<double> s) const {
-  Workspace ws;
+  // One workspace per thread, reused across calls and objects: the LU and right-hand-side
+  // buffers are resized only when the dimensions change (the same arithmetic as a fresh one;
+  // the three allocations per call took about 4 % of a synthesis, perf).
+  thread_local Workspace ws;
   EvaluateInto(s, ws);
-  return std::move(ws.g);
+  return ws.g;
 }
 
 Eigen::MatrixXcd FrequencyResponse::AtFrequency(double w) const {
