@@ -73,12 +73,13 @@ std::vector<Scenario> VerificationFaultSet(const std::string& airframe, int n) {
     s.faults = {yaw_faults[i]};
     out.push_back(s);
   }
-  const double starts[2][3] = {{0.5, -0.5, 1.0}, {-0.4, 0.3, 1.5}};
-  for (int i = 0; i < 2; ++i) {
+  const double starts[3][3] = {{0.5, -0.5, 1.0}, {-0.4, 0.3, 1.5}, {0.3, 0.6, 0.7}};
+  const Fault offset_faults[3] = {At(1, 0.6, 0.5), At(1, 0.6, 0.5), At(2, 0.5, 0.5)};
+  for (int i = 0; i < 3; ++i) {
     Scenario s = Base(airframe, "offset_" + std::to_string(i + 1));
     s.has_initial = true;
     for (int a = 0; a < 3; ++a) s.initial_position[a] = starts[i][a];
-    s.faults = {At(1, 0.6, 0.5)};
+    s.faults = {offset_faults[i]};
     out.push_back(s);
   }
   {

@@ -7,11 +7,12 @@
 //   pairs      rotor 1 at 0.2 with each other rotor at 0.6                           (n - 1)
 //              rotor 1 at 0.2 with rotor 2 at 0.8 and 0.95 (the paper's case 1 family)  (2)
 //   yawed      yaw 0.8 rad with rotor 1 at 0.6; yaw -1.5 rad with rotor 2 at 0.7      (2)
-//   offset     from (0.5, -0.5, 1) and (-0.4, 0.3, 1.5) m, rotor 1 at 0.6 at 0.5 s     (2)
+//   offset     from (0.5, -0.5, 1) and (-0.4, 0.3, 1.5) m, rotor 1 at 0.6 at 0.5 s;
+//              from (0.3, 0.6, 0.7) m, rotor 2 at 0.5 at 0.5 s                      (3)
 //   sequential rotor 1 at 0.5 at 4 s then rotor 1 + n/2 at 0.5 at 9 s;
 //              rotor 2 at 0.4 at 3 s then rotor 3 at 0.4 at 8 s                       (2)
 //   ramps      rotor 1 to 0.8 over 2 s; rotor 2 to 0.9 over 1 s                        (2)
-// i.e. 5 n + 9 scenarios (29 for a quadrotor, 39 for a hexarotor, 49 for an octorotor).
+// i.e. 5 n + 10 scenarios (30 for a quadrotor, 40 for a hexarotor, 50 for an octorotor).
 #include <string>
 #include <vector>
 

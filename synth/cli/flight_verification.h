@@ -1,7 +1,7 @@
 #pragma once
 // Flight as the judge of a design, before its header is written: `ftcsynth --config` flies the
 // gains it has just tuned on the verification fault set of the airframe (sim/fault_set.h:
-// 5 n + 9 faults for n rotors, FTC with the runtime's speed-residual FDD and the header's
+// 5 n + 10 faults for n rotors, FTC with the runtime's speed-residual FDD and the header's
 // motor lag, 20 s each) with the very numbers the header will hold (codegen's input, flown as
 // sim::AirframeValues: bit-identical to the compiled header), and beside them the reference
 // design of the same airframe: the configuration's flight_reference, or else the header named

@@ -42,8 +42,8 @@ TEST(FlightVerification, PaperGainsFlyExactlyAsTheCommittedPaperHeader) {
   ASSERT_TRUE(out.flights.has_value());
   const cli::FlightVerification& v = *out.flights;
   EXPECT_EQ(v.reference, "paper_hexa");
-  ASSERT_EQ(v.design_runs.size(), 39u);  // 5 n + 9
-  ASSERT_EQ(v.reference_runs.size(), 39u);
+  ASSERT_EQ(v.design_runs.size(), 40u);  // 5 n + 10
+  ASSERT_EQ(v.reference_runs.size(), 40u);
   for (std::size_t i = 0; i < v.design_runs.size(); ++i) {
     EXPECT_EQ(v.design_runs[i].metrics.max_position_error_m,
               v.reference_runs[i].metrics.max_position_error_m)
@@ -60,7 +60,7 @@ TEST(FlightVerification, PaperGainsFlyExactlyAsTheCommittedPaperHeader) {
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "plots" / "flight_verification.png"));
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "plots" / "flight_verification.svg"));
   const std::string table = cli::FormatFlightVerification(v);
-  EXPECT_NE(table.find("flight verification passed: survives 39/39"), std::string::npos) << table;
+  EXPECT_NE(table.find("flight verification passed: survives 40/40"), std::string::npos) << table;
 }
 
 // Motors ten times slower than the design assumed: the linear checks pass (they do not see the
@@ -108,7 +108,7 @@ TEST(FlightVerification, WithoutAReferenceTheFlightsAreReported) {
   ASSERT_TRUE(out.flights.has_value());
   EXPECT_TRUE(out.flights->reference.empty());
   EXPECT_TRUE(out.flights->reference_runs.empty());
-  EXPECT_EQ(out.flights->comparison.design_survived, 39);
+  EXPECT_EQ(out.flights->comparison.design_survived, 40);
   EXPECT_NE(out.flights->verdict.find("no reference: the simulator has no paper_hexa_custom"), std::string::npos);
 }
 

@@ -1,5 +1,5 @@
 // Flight as the judge of the tuned gains: every committed tuned header flies the verification
-// fault set (sim/fault_set.h: 5 n + 9 faults for n rotors, FTC with the runtime FDD and motor
+// fault set (sim/fault_set.h: 5 n + 10 faults for n rotors, FTC with the runtime FDD and motor
 // lag) beside the paper's published gains on the same airframe (generated/paper_*.hpp), and
 //   - survives every fault that the paper's gains survive (no crash),
 //   - with a mean maximum position error (over the faults the paper's gains survive) no larger
@@ -51,7 +51,7 @@ class FlightAcceptance : public ::testing::TestWithParam<Case> {};
 TEST_P(FlightAcceptance, TunedGainsFlyAtLeastAsWellAsThePapers) {
   const Case k = GetParam();
   const FaultSetComparison c = Compare(k.tuned, k.paper);
-  ASSERT_GE(c.faults, 29);
+  ASSERT_GE(c.faults, 30);
   EXPECT_EQ(c.lost, 0) << "faults the paper's gains survive and the tuned ones do not";
   EXPECT_GE(c.design_survived, c.reference_survived);
   EXPECT_LE(c.design_mean_max_error_m, k.bound * c.reference_mean_max_error_m);
