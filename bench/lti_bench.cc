@@ -24,7 +24,7 @@ using ftc::lti::FrequencyResponse;
 using ftc::lti::HinfNorm;
 using ftc::lti::StateSpace;
 
-constexpr double kAgreementRel = 1e-8;  // the acceptance against AB13DD
+constexpr double kAgreementRel = 1e-8;  // the acceptance tolerance against AB13DD
 
 // Random stable system: A = N / sqrt(n) shifted so that its spectral abscissa is -0.1.
 StateSpace RandomStable(int n, int nu, int ny, unsigned seed, bool with_d) {

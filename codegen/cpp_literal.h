@@ -1,5 +1,5 @@
 #pragma once
-// Numbers as C++ literals that read back to exactly the same double (style.md: OSQP's "%.20f"
+// Numbers as C++ literals that read back to exactly the same double (docs/style.md: OSQP's "%.20f"
 // and std::to_string lose digits; a clock in the banner breaks golden diffs).
 //
 //   CppDoubleLiteral(30.0)    == "30.0"     (io::FormatDouble gives "30": not a double literal)

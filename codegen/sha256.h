@@ -1,6 +1,6 @@
 #pragma once
 // SHA-256 (NIST FIPS 180-4, section 6.2), for the provenance hash of generated headers: the
-// banner and kSourceHash carry the SHA-256 of the resolved input, never a clock (style.md).
+// banner and kSourceHash carry the SHA-256 of the resolved input, never a clock (docs/style.md).
 // Tested with the FIPS 180-4 / NIST CSRC example vectors (tests/codegen/sha256_test.cc).
 
 #include <array>

@@ -2,7 +2,7 @@
 # u = -K x + K_i e_I: each row is one coefficient K_j = [K_1 ... K_n, K_i] of
 # K(gamma) = sum_j K_j gamma^j.
 # y-roll: the paper prints gamma_L^2 on its second term but says the y-roll, z and psi
-# surfaces are affine; read as affine in gamma_L (../shared/design.md).
+# surfaces are affine; read as affine in gamma_L (docs/errata.md).
 name: paper
 loops:
   x_pitch:   # [Kx Kxdot Ktheta Kq | Kix], gamma_M

@@ -1,4 +1,4 @@
-// Runtime benchmarks (issue 6): one full control step (four loops, gain evaluation, mapping,
+// Runtime benchmarks: one full control step (four loops, gain evaluation, mapping,
 // MRAC update, allocation for six rotors, command filter, speed-residual FDD), and the
 // two-stage Kalman filter update on its own. Inputs vary each iteration so nothing is hoisted.
 #include <benchmark/benchmark.h>

@@ -2,7 +2,7 @@
 # simulation with rotors 1 and 3 lost). Same body and rotors as firefly_npnpnp.yaml, but the
 # Firefly's own rotor limits, as in RotorS: 838 rad/s, so T_i <= k_T 838^2 = 6.0 N. With those
 # the four remaining rotors hold hover after losing rotors 1 and 3 with a small margin
-# (../shared/reference/airframes.md). The paper gives no moment limits for case 2; we keep
+# (docs/airframes.md). The paper gives no moment limits for case 2; we keep
 # case 1's (reachable: max |L| = 2.58 N m, max |N| = 0.29 N m with 6 N rotors).
 airframe:
   description: AscTec Firefly-like hexacopter, NNPPNP, RotorS rotor limits

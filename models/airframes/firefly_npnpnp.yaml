@@ -1,5 +1,5 @@
 # AscTec Firefly-like hexacopter, alternating NPNPNP layout: the vehicle of the paper's case 1
-# (an experiment). Public values from the RotorS simulator (../shared/reference/airframes.md:
+# (an experiment). Public values from the RotorS simulator (docs/airframes.md:
 # ethz-asl/rotors_simulator, firefly.xacro and the controller file's whole-vehicle mass).
 # Limits are the paper's case-1 experimental limits: 10000 rpm, T_i <= 9.37 N,
 # |L|, |M| <= 2 N m, |N| <= 0.2 N m.

@@ -1,5 +1,5 @@
 # AscTec Hummingbird-like quadcopter in the "+" layout (a small quadcopter like the paper's
-# case 3). Public values from RotorS (../shared/reference/airframes.md): 0.716 kg whole
+# case 3). Public values from RotorS (docs/airframes.md): 0.716 kg whole
 # vehicle, arms 0.17 m, the Firefly's rotors (838 rad/s, so T_i <= k_T 838^2 = 6.0 N).
 # Rotor numbering and spins follow the paper's "+" matrix of eq. 4 (rotor 1 front ccw, 2 left
 # cw, 3 back ccw, 4 right cw), which gives eq. 12; RotorS numbers its Hummingbird with the

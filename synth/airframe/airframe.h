@@ -33,9 +33,9 @@ struct Rotor {
 
 // Section 4 design data. Defaults are the paper's (section 5): Gamma = diag(10, 1, 1, 10),
 // Q = diag(I3, 0.5 I2, 0.5 I2, 5 I3) on x = [z zdot e_zI | phi p | theta q | psi r e_psiI].
-// theta_max and projection_epsilon are ours (the paper has no projection; design.md): each row
-// of Theta-hat stays within |theta_i| <= theta_max, so (I - Theta-hat) stays invertible and
-// Lambda in [1/(1 + theta_max), ...] per channel is covered (case 3: m = 1.5 m_0).
+// theta_max and projection_epsilon are ours (the paper has no projection; docs/decisions.md, "MRAC
+// projection"): each row of Theta-hat stays within |theta_i| <= theta_max, so (I - Theta-hat) stays
+// invertible and Lambda in [1/(1 + theta_max), ...] per channel is covered (case 3: m = 1.5 m_0).
 struct MracParameters {
   std::array<double, 4> gamma{10.0, 1.0, 1.0, 10.0};
   std::array<double, 10> q{1.0, 1.0, 1.0, 0.5, 0.5, 0.5, 0.5, 5.0, 5.0, 5.0};

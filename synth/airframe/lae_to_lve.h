@@ -1,7 +1,7 @@
 #pragma once
 // Loss of actuator effectiveness (LAE, gamma_i per rotor) -> loss of virtual control
 // effectiveness (LVE, [gamma_T gamma_L gamma_M gamma_N]), the paper's eqs. (11) and (12)
-// generalised to any rotor layout (design.md):
+// generalised to any rotor layout (docs/decisions.md):
 //
 //     gamma_j = sum_i |B_ji| gamma_i / sum_i |B_ji|,   W_ji = |B_ji| / sum_i |B_ji|,
 //

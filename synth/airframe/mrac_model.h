@@ -2,7 +2,7 @@
 // The MRAC data of the paper's section 4 for one airframe and one gain schedule, in exactly the
 // form the runtime consumes (runtime/include/ftc/mrac.h, kMracAref/B/Br/P/Gamma).
 //
-// Inner-loop model, eq. (18) with the 10-state vector of design.md (the paper prints 9):
+// Inner-loop model, eq. (18) with the 10-state vector of docs/errata.md (the paper prints 9):
 //
 //     x = [z zdot e_zI | phi p | theta q | psi r e_psiI],  v = [T L M N],
 //     r = [z_r u_y^b u_x^b psi_r],
@@ -27,8 +27,8 @@
 //
 // A_ref is formed as A - S K_0 (B Upsilon_0 = S exactly, no rounding of m/m), and B with the
 // reciprocals 1/m, 1/I_ii when the inertia is diagonal (I_b^-1 by Cholesky otherwise).
-// P solves the Lyapunov equation P A_ref + A_ref^T P = -Q (design.md: the printed transpose
-// is a misprint) with Q = diag(mrac.q), by synth/lti/lyapunov.h.
+// P solves the Lyapunov equation P A_ref + A_ref^T P = -Q (docs/errata.md: the printed
+// transpose is a misprint) with Q = diag(mrac.q), by synth/lti/lyapunov.h.
 //
 // Errors (std::invalid_argument): a loop missing from the schedule or with the wrong number of
 // gains; A_ref not Hurwitz (the gains at gamma = 0 do not stabilise the inner loop, so no

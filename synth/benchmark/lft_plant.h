@@ -6,7 +6,7 @@
 //   z  = C1 x + D11 w + D12 u
 //   y  = C2 x + D21 w              (D22 = 0)
 //
-// and the loader of the plants JSON format (../shared/compleib/README.md): a list of objects
+// and the loader of the plants JSON format (bench/compleib/data/README.md): a list of objects
 // {name, nx, nw, nu, nz, ny, A, B1, B2, C1, C2, D11, D12, D21}, every matrix a list of rows
 // (always 2-D). The sizes are checked against the matrices; any mismatch, missing key,
 // unknown key, non-finite number or duplicate name is an io::InputError naming the file, the

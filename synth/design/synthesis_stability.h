@@ -1,6 +1,6 @@
 #pragma once
 // The last gate before a design's outputs are written: an independent check that the final
-// gains stabilise every design model (issue #8, point 5: "never a header with gains that fail
+// gains stabilise every design model (docs/decisions.md: "never a header with gains that fail
 // the stability check").
 //
 // For each loop of the configuration and each design fault level gamma_m, the loop model

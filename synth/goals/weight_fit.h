@@ -92,7 +92,7 @@ lti::StateSpace ZpkToStateSpace(const ZpkWeight& zpk);
 // (w1 * min(g0,g1)/max(g0,g1), g0). Throws std::invalid_argument for an invalid profile or w.
 double ProfileGainAt(const GainProfile& profile, double w);
 
-// The tracking goal's bound on the reference-to-error gain (goals-reference.md):
+// The tracking goal's bound on the reference-to-error gain (docs/goals.md, Tracking):
 // MaxError(s) = (peak_error s + wc dc_error)/(s + wc), wc = 2/response_time.
 // Requires response_time > 0, dc_error >= 0, peak_error >= 0, not both zero, all finite.
 lti::StateSpace TrackingErrorBound(double response_time, double dc_error, double peak_error);

@@ -1,6 +1,6 @@
 #pragma once
 // Writes a file so that readers see either the old content or the complete new one, never a
-// half-written file (issue 5, item 5):
+// half-written file (docs/decisions.md, "Outputs"):
 //
 //   1. create a temporary file in the same directory (mkstemp, so the rename stays within one
 //      file system), 2. write all of `text`, 3. fsync it, 4. rename it over `path` (atomic on

@@ -4,7 +4,7 @@
 //     A^T X + X A = -Q                                                       (1)
 //
 // for X, given A (n x n) and Q (n x n). With Q = Q^T this is the paper's
-// P A_ref + A_ref^T P = -Q (design.md: the transpose is misprinted there). Note the
+// P A_ref + A_ref^T P = -Q (docs/errata.md: the transpose is misprinted there). Note the
 // orientation: MATLAB's lyap(A, Q) solves A X + X A^T + Q = 0, so this function equals
 // lyap(A', Q).
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The plots of `ftcsynth --config FILE --report DIR` (issue 5, item 2), per loop:
+// The plots of `ftcsynth --config FILE --report DIR` (docs/decisions.md), per loop:
 //
 //   LOOP_gains     every gain K_j(gamma) of the scheduled controller over gamma in [0, 1], one
 //                  panel per gain, design gammas marked (the paper's Fig. 3);

@@ -1,6 +1,6 @@
 #pragma once
 // The structured multi-model H-infinity tuner (what systune does), for any problem of
-// tuning_problem.h. Algorithm (design.md, "The tuner"):
+// tuning_problem.h. Algorithm (docs/decisions.md, "The tuner"):
 //
 //  for each start s (the given initial point, then `random_starts` seeded random points):
 //    repeat (at most max_refinements + 1 times):

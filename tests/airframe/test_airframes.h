@@ -46,7 +46,7 @@ inline Airframe XQuad() {
   return FromArms({{45, Spin::kCcw}, {135, Spin::kCw}, {-135, Spin::kCcw}, {-45, Spin::kCw}});
 }
 
-// The paper's published gains (section 5), y-roll read as affine (design.md).
+// The paper's published gains (section 5), y-roll read as affine (docs/errata.md).
 inline control::GainSchedule PaperGains() {
   auto row = [](std::initializer_list<double> v) {
     Eigen::RowVectorXd r(static_cast<Eigen::Index>(v.size()));

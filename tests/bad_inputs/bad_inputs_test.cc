@@ -1,5 +1,5 @@
-// The bad-input corpus (issue 8): every file under tests/bad_inputs/<kind>/ holds one defect and
-// starts with the error it must produce,
+// The bad-input corpus (docs/decisions.md, "Hardening"): every file under
+// tests/bad_inputs/<kind>/ holds one defect and starts with the error it must produce,
 //
 //   # expect: line=12 key=airframe.mass [file=../airframes/x.yaml] [text="must be > 0"]
 //

@@ -24,9 +24,9 @@ LftPlant Plant(const std::string& name) {
   return {};
 }
 
-// HIFOO 3.5 static-output-feedback norms, bench/compleib/data/hifoo_reference.txt (a copy
-// of ../shared/compleib; HIFOO 3.501,
-// 3 random starts, seed 1, GNU Octave 7.3): AC2 0.1114893, HE1 0.15394412, REA1 0.9020322.
+// HIFOO 3.5 static-output-feedback norms, bench/compleib/data/hifoo_reference.txt (see
+// bench/compleib/data/README.md; HIFOO 3.501, 3 random starts, seed 1, GNU Octave 7.3):
+// AC2 0.1114893, HE1 0.15394412, REA1 0.9020322.
 struct Reference {
   const char* name;
   double hifoo_norm;

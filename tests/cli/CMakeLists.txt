@@ -32,7 +32,7 @@ foreach(config_file ${ftc_design_configs})
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake)
   set_tests_properties(generated_${config}_up_to_date PROPERTIES TIMEOUT 600
                        FIXTURES_SETUP generated_${config}_run)
-  # Determinism (issue #8, point 6): a second run with one thread gives the same header and
+  # Determinism (docs/decisions.md): a second run with one thread gives the same header and
   # JSON report bytes as the up_to_date run (two threads), whose outputs it reuses.
   add_test(NAME generated_${config}_deterministic
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftcsynth>

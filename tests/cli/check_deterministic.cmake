@@ -1,4 +1,4 @@
-# Determinism of `ftcsynth --config` (issue #8, point 6): runs the configuration again with
+# Determinism of `ftcsynth --config` (docs/decisions.md): runs the configuration again with
 # THREADS threads into OUT and compares every file of an earlier run's folder FIRST (the header
 # and the JSON report, written there by check_generated.cmake with another thread count) byte
 # for byte with the new one. Fails naming the file that differs.

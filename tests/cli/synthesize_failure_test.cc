@@ -1,4 +1,4 @@
-// Synthesis failure modes of `ftcsynth --config` (issue #8, point 5), run as a user runs them:
+// Synthesis failure modes of `ftcsynth --config` (docs/decisions.md), run as a user runs them:
 // infeasible requirements, a non-stabilisable model set and an optimiser that fails
 // (tests/cli/failure_inputs/, each file says why it fails) give exit status 1, a report naming
 // the loop, the model and the goal with its value, no file written, an existing header and

@@ -1,7 +1,7 @@
 // The committed generated headers, compiled and run: the runtime's controller takes one step
 // with each, and its gains and virtual inputs agree with the desktop computation
 // (control::GainSchedule::Evaluate on models/paper_gains.yaml, airframe::LaeToLveMatrix, and
-// eqs. 13-17 with Upsilon_0 of eq. 7). Further than OSQP's codegen tests (style.md).
+// eqs. 13-17 with Upsilon_0 of eq. 7). Further than OSQP's codegen tests (docs/style.md).
 #include <gtest/gtest.h>
 
 #include "ftc/controller.h"

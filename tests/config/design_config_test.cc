@@ -37,7 +37,7 @@ const char* kHead = "name: t\nrequirements: req.yaml\n";
 
 TEST(DesignConfig, NominalPolesGiveThePapersGains) {
   // Poles [-2.5, -2.25 +- 3.85j, -1.45 +- 1.65j] with g = 9.81: the characteristic polynomial
-  // s^5 + Kq s^4 + Ktheta s^3 + g Kxdot s^2 + g Kx s + g Ki (../shared/design.md).
+  // s^5 + Kq s^4 + Ktheta s^3 + g Kxdot s^2 + g Kx s + g Ki (docs/errata.md).
   Eigen::VectorXcd p(5);
   p << -2.5, std::complex<double>(-2.25, 3.85), std::complex<double>(-2.25, -3.85),
       std::complex<double>(-1.45, 1.65), std::complex<double>(-1.45, -1.65);

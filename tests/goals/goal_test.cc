@@ -149,7 +149,7 @@ TEST(Goal, MarginsOfAnIntegratorLoopAreTheBalancedDiskBound) {
   const double gm = std::pow(10.0, 12.0 / 20.0);
   const double alpha = 2 * (gm - 1) / (gm + 1);
   EXPECT_NEAR(lti::DiskAlphaForTargets(12.0, 45.0), alpha, 1e-15);
-  EXPECT_NEAR(alpha, 1.197, 1e-3);  // goals-reference.md: "alpha = max(1.2, 0.828)"
+  EXPECT_NEAR(alpha, 1.197, 1e-3);  // docs/goals.md, Margins: alpha = max(1.2, 0.828)
   EXPECT_NEAR(g.Certified(Gain(5.0)).value, alpha / 2.0, kCertifiedTol);
 }
 

@@ -13,7 +13,7 @@ namespace ftc::lti {
 namespace {
 
 // Normalised residual ||A^T X + X A + Q||_F / (||A||_F ||X||_F + ||Q||_F) of a backward-stable
-// solver: O(n eps); the brief asks for 1e-12 up to n = 30.
+// solver: O(n eps); the requirement is 1e-12 up to n = 30.
 constexpr double kResidualTol = 1e-12;
 // Entries of small, well-conditioned analytic cases: a few ulps of the entries.
 constexpr double kAnalyticTol = 1e-13;

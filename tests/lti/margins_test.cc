@@ -317,7 +317,7 @@ TEST(Margins, RejectsNonSiso) {
 // ---- disk margins ----------------------------------------------------------------------
 
 TEST(DiskMargin, SeilerPackardGahinetExample) {
-  // Seiler, Packard, Gahinet 2020 (and goals-reference.md): L = 25/(s^3 + 10 s^2 + 10 s + 10)
+  // Seiler, Packard, Gahinet 2020 (and docs/goals.md, Margins): L = 25/(s^3 + 10 s^2 + 10 s + 10)
   // has balanced disk gain margins [0.6273, 1.5942].
   const DiskMargin dm = ComputeDiskMargin(Tf({25.0}, {1.0, 10.0, 10.0, 10.0}));
   EXPECT_NEAR(dm.gain_low, 0.6273, kPaper);
@@ -414,7 +414,7 @@ TEST(DiskMargin, ConversionsMatchTheDiskGeometry) {
 }
 
 TEST(DiskMargin, AlphaForTargets) {
-  // goals-reference.md: 12 dB and 45 deg give alpha = max(1.2, 0.828) = 1.2 (rounded);
+  // docs/goals.md, Margins: 12 dB and 45 deg give alpha = max(1.2, 0.828) = 1.2 (rounded);
   // exactly 2 (GM - 1)/(GM + 1) with GM = 10^(12/20) = 3.98107...
   const double gm = std::pow(10.0, 12.0 / 20.0);
   EXPECT_NEAR(DiskAlphaForTargets(12.0, 45.0), 2.0 * (gm - 1.0) / (gm + 1.0), kExact);

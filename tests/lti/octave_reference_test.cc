@@ -27,7 +27,7 @@
 // Every reference was cross-checked in make_reference.m by an independent computation and
 // a draw was rejected unless the reference is far more accurate than the tolerances below.
 //
-// Tolerances (from the issue; not to be loosened to make a failure go away):
+// Tolerances (the acceptance tolerances; not to be loosened to make a failure go away):
 //   H-infinity norm        1e-8 relative; sigma_max(G(j w_ours)) equals our norm to 1e-8
 //                          relative; peak frequency 1e-6 relative where unique and sharp.
 //   poles                  matched as sets, |p - p_ref| <= 1e-9 |p_ref|; damping 1e-9 absolute,

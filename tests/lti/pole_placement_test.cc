@@ -93,9 +93,10 @@ void CheckPlacement(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Ei
   EXPECT_GE(r.eigenvector_condition, 1.0 - 1e-12) << what;
 }
 
-// REQUIRED acceptance test (design.md, "Paper errata"): the x-pitch augmented loop,
-// states [x, xdot, theta, q, e_I], u = -K_aug x with K_aug = [Kx Kxdot Ktheta Kq -Ki] and
-// characteristic polynomial s^5 + Kq s^4 + Ktheta s^3 + g Kxdot s^2 + g Kx s + g Ki.
+// REQUIRED acceptance test (docs/errata.md, "gain order and the nominal poles"): the x-pitch
+// augmented loop, states [x, xdot, theta, q, e_I], u = -K_aug x with
+// K_aug = [Kx Kxdot Ktheta Kq -Ki] and characteristic polynomial
+// s^5 + Kq s^4 + Ktheta s^3 + g Kxdot s^2 + g Kx s + g Ki.
 TEST(PlacePoles, PaperXPitchGains) {
   const double g = 9.81;
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(5, 5);

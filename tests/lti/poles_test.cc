@@ -127,7 +127,7 @@ TEST(IsStable, StrictInequalityWithDecay) {
   A.diagonal() << -2.0, -1.45;
   EXPECT_TRUE(IsStable(A));
   EXPECT_TRUE(IsStable(A, 1.4));
-  EXPECT_FALSE(IsStable(A, 1.5));   // the paper's decay 1.45 does not meet 1.5 (design.md)
+  EXPECT_FALSE(IsStable(A, 1.5));   // the paper's decay 1.45 does not meet 1.5 (docs/errata.md)
   EXPECT_FALSE(IsStable(SecondOrder(0.0, 1.0)));  // poles on the imaginary axis
   EXPECT_FALSE(IsStable(Eigen::MatrixXd::Zero(1, 1)));
   EXPECT_TRUE(IsStable(Eigen::MatrixXd(0, 0)));

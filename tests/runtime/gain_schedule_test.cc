@@ -55,7 +55,7 @@ TEST(GainSchedule, PublishedValuesFloat) {
   EXPECT_NEAR(D(k.kipsi), 3.2 + 4.5 * 0.25, kTightF);
 }
 
-// Section 3.1 / design.md: the nominal poles [-2.5, -2.25 +- 3.85j, -1.45 +- 1.65j] give
+// Section 3.1 / docs/errata.md: the nominal poles [-2.5, -2.25 +- 3.85j, -1.45 +- 1.65j] give
 // s^5 + Kq s^4 + Ktheta s^3 + g Kxdot s^2 + g Kx s + g Kix. The published gains are rounded to one
 // decimal, so they match to half a unit of the last digit.
 TEST(GainSchedule, NominalXPitchGainsPlaceThePublishedPoles) {

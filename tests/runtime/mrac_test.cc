@@ -1,4 +1,4 @@
-// MRAC (eqs. 18-23 with the design.md errata): header data, reference model, adaptive law,
+// MRAC (eqs. 18-23 with the errata of docs/errata.md): header data, reference model, adaptive law,
 // projection, freeze, and a Lyapunov check of the corrected sign.
 #include <gtest/gtest.h>
 

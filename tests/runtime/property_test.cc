@@ -1,8 +1,8 @@
-// Property tests of the runtime (issue #8, point 4): for every airframe header in generated/
-// (the CMake glob writes property_airframes.h) and both scalar types, seeded random draws of
-// vehicle states, references, LAE vectors (total failures of one or several rotors included, so
-// that the allocation is degenerate), measured rotor speeds, MRAC on/off, every FDD mode and
-// both allocations, plus hostile inputs, checked against the documented contract of
+// Property tests of the runtime (docs/decisions.md, "Hardening"): for every airframe header in
+// generated/ (the CMake glob writes property_airframes.h) and both scalar types, seeded random
+// draws of vehicle states, references, LAE vectors (total failures of one or several rotors
+// included, so that the allocation is degenerate), measured rotor speeds, MRAC on/off, every FDD
+// mode and both allocations, plus hostile inputs, checked against the documented contract of
 // ftc/controller.h:
 //
 //   P1 every call writes a Command whose thrusts lie in [kRotorThrustMin, kRotorThrustMax],

@@ -214,7 +214,7 @@ TEST(RunPlots, RampEndAndWindGustAreMarked) {
 
 TEST(RunPlots, CrashedRunEndsAtTheCrashLine) {
   const CaseRun run = RunCase("case1.yaml", ControllerKind::kNominal);
-  ASSERT_TRUE(run.r.metrics.crashed);  // the verdict (tests/sim/verification_test.cc)
+  ASSERT_TRUE(run.r.metrics.crashed);  // the required verdict (tests/sim/verification_test.cc)
   const auto figs = BuildRunFigures(run.sc, run.r);
   const auto& p = PanelOf(figs, "position", 1);
   ASSERT_EQ(p.vertical_lines.size(), 2u);

@@ -1,5 +1,5 @@
-// Scenario files: the shipped cases load as the issue describes them, faults switch on at the
-// right step, bad files are InputErrors with file, line and key.
+// Scenario files: the shipped cases (sim/scenarios/) load as the paper describes them, faults
+// switch on at the right step, bad files are InputErrors with file, line and key.
 #include <gtest/gtest.h>
 
 #include <string>

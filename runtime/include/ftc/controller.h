@@ -13,7 +13,7 @@
 //   7. Integrators (anti-windup) and MRAC (eq. 23 corrected, projection, frozen while any
 //      virtual input or rotor is saturated) advance to the next period.
 //
-// Bad-input policy (documented contract, style.md):
+// Bad-input policy (documented contract, docs/style.md):
 //   * a NaN/inf in the state or the reference: nothing is updated, the output is the last safe
 //     command (the hover command before the first good step), the step returns
 //     kNonFiniteState / kNonFiniteReference (errors, ok() == false); the same for a finite

@@ -1,7 +1,7 @@
 // ftc/lve.h - loss of actuator effectiveness (LAE) -> loss of virtual control effectiveness (LVE).
 //
 // Eq. (11) (hexacopter) and eq. (12) ("+" quadcopter), generalised to any rotor layout
-// (/work/shared/design.md): for each row j of B_CA (T, L, M, N)
+// (docs/decisions.md, "LAE -> LVE"): for each row j of B_CA (T, L, M, N)
 //   gamma_j = sum_i |B_ji| gamma_i / sum_i |B_ji| .
 // The generated header carries the matrix (kLaeToLve); derive_lae_to_lve() computes it from B_CA
 // for the generator and the tests. gamma_i = 0: healthy rotor, gamma_i = 1: rotor lost.

@@ -1,5 +1,5 @@
 // ftc/mrac.h - MRAC augmentation of the FTC law (paper section 4, eqs. 18-23), with the errata of
-// /work/shared/design.md applied.
+// docs/errata.md applied.
 //
 //   (18) x' = A x + B Lambda v + B_r r ,  x = [z zdot e_zI | phi p | theta q | psi r e_psiI] (10
 //        states; the paper prints 9), r = [z_r u_y^b u_x^b psi_r], v = [T L M N]
@@ -12,12 +12,13 @@
 //            Theta_hat' = -(B^T P e) (Gamma v0)^T ,   i.e. row i:  theta_i' = Gamma y_i,
 //            y_i = -(B^T P e)_i v0 .
 //        This is the transpose of the printed Gamma v0 e^T P B (which is Lavretsky's convention
-//        v_ad = -Theta^T v0) with the sign corrected (the printed sign diverges, see design.md).
-//        P solves P A_ref + A_ref^T P = -Q (kMracP; the printed transpose is a misprint).
+//        v_ad = -Theta^T v0) with the sign corrected (the printed sign diverges; docs/errata.md,
+//        eq. 23). P solves P A_ref + A_ref^T P = -Q (kMracP; the printed transpose is a misprint,
+//        docs/errata.md, "The Lyapunov equation").
 // Each row theta_i of Theta_hat is bounded by the Gamma-projection operator (projection.h) to
 // |theta_i| <= kMracThetaMax, so it cannot drift. While a rotor or virtual input is saturated
 // the caller passes freeze = true and Theta_hat is held (adaptation under saturation wound up and
-// crashed case 1 in the reference simulation, design.md). The reference model is discretised
+// crashed case 1 in the reference simulation, docs/errata.md). The reference model is discretised
 // exactly (zero-order hold on r) at construction; e is formed from x_ref(k) and x(k).
 //
 // Loop structure: the states of (18) are the four decoupled loops, z = [z zdot e_zI],

@@ -1,6 +1,6 @@
 // ftc/status.h - status flags returned by every runtime call that can fail or degrade.
 //
-// Policy (PX4 style, /work/shared/style.md): a function that can fail returns a Status, which is
+// Policy (PX4 style, docs/style.md): a function that can fail returns a Status, which is
 // [[nodiscard]], and leaves its outputs in a defined safe state. Error bits mean an input was
 // rejected or a computation could not be done (the output then holds the last safe value);
 // warning bits report a degraded but well-defined result (clamping, saturation, frozen
