@@ -29,33 +29,53 @@ Eigen::VectorXd Vec(const Eigen::MatrixXd& K) {
   return Eigen::Map<const Eigen::VectorXd>(K.data(), K.size());
 }
 
-struct AbscissaAt {
+// A value and its gradient (the gradient of the active smooth piece where f is nonsmooth).
+struct ValueAt {
   double value;
   Eigen::VectorXd gradient;
 };
+using Objective = std::function<ValueAt(const Eigen::VectorXd&)>;
 
-AbscissaAt Abscissa(const goals::GoalPlant& plant, const Eigen::VectorXd& x, int nu, int ny) {
+ValueAt Abscissa(const goals::GoalPlant& plant, const Eigen::VectorXd& x, int nu, int ny) {
   const goals::SpectralAbscissaValue a =
       goals::ClosedLoopSpectralAbscissa(plant, Unvec(x, nu, ny), true);
-  AbscissaAt r{a.value, Vec(a.dK)};
+  ValueAt r{a.value, Vec(a.dK)};
   if (r.gradient.size() != x.size()) r.gradient = Eigen::VectorXd::Zero(x.size());
   return r;
 }
 
-// Phase 1: BFGS with a weak-Wolfe bracketing line search on the (nonsmooth) spectral
-// abscissa (Lewis and Overton 2013, the method of HIFOO's stabilisation phase). Stops at
-// alpha <= target, when no step makes progress, or after max_iterations; returns the best
-// point seen, clamped to the bounds.
-Eigen::VectorXd Stabilise(const goals::GoalPlant& plant, Eigen::VectorXd x, int nu, int ny,
-                          double target, double bound, int max_iterations = 300) {
+struct BfgsResult {
+  Eigen::VectorXd x;  // the best point seen
+  double value = 0.0;
+  int evaluations = 0;
+  int iterations = 0;
+  const char* reason = "max iterations";
+};
+
+// BFGS with a weak-Wolfe bracketing line search on a nonsmooth, locally Lipschitz f (Lewis and
+// Overton 2013, the method of HIFOO; f may be +inf, e.g. an H-infinity norm at an unstable
+// point: the step is then bisected). Iteration: d = -H g; find t with
+//   f(x + t d) <= f(x) + c1 t g'd   and   g(x + t d)'d >= c2 g'd    (c1 = 1e-4, c2 = 0.5)
+// by doubling/bisection (at most 40 trials); then the BFGS update of the inverse Hessian H
+// with s = t d, y = g_new - g (skipped when s'y <= 0; H scaled by s'y / y'y after the first
+// step, as
+// HIFOO). Stops at f <= target, when no trial step decreases f, when `stall` consecutive
+// steps each decrease f by at most rel_tol |f|, or after max_iterations; returns the best
+// point seen.
+BfgsResult Bfgs(const Objective& fun, Eigen::VectorXd x, double target, int max_iterations,
+                double rel_tol = 0.0, int stall = 0) {
   const int n = static_cast<int>(x.size());
-  AbscissaAt f = Abscissa(plant, x, nu, ny);
-  Eigen::VectorXd best = x;
-  double best_value = f.value;
+  ValueAt f = fun(x);
+  BfgsResult out{x, f.value, 1};
   Eigen::MatrixXd H = Eigen::MatrixXd::Identity(n, n);
   constexpr double c1 = 1e-4, c2 = 0.5;
+  int stalled = 0;
   for (int it = 0; it < max_iterations && f.value > target; ++it) {
-    if (!f.gradient.allFinite() || f.gradient.norm() == 0.0) break;
+    out.iterations = it + 1;
+    if (!std::isfinite(f.value) || !f.gradient.allFinite() || f.gradient.norm() == 0.0) {
+      out.reason = "no gradient";
+      break;
+    }
     Eigen::VectorXd d = -H * f.gradient;
     double slope = f.gradient.dot(d);
     if (!(slope < 0.0)) {  // H lost positive definiteness numerically: restart
@@ -66,10 +86,11 @@ Eigen::VectorXd Stabilise(const goals::GoalPlant& plant, Eigen::VectorXd x, int 
     double lo = 0.0, hi = std::numeric_limits<double>::infinity(), t = 1.0;
     bool accepted = false;
     Eigen::VectorXd xn;
-    AbscissaAt fn{};
+    ValueAt fn{};
     for (int ls = 0; ls < 40; ++ls) {
       xn = x + t * d;
-      fn = Abscissa(plant, xn, nu, ny);
+      fn = fun(xn);
+      ++out.evaluations;
       if (!(fn.value <= f.value + c1 * t * slope)) {
         hi = t;
       } else if (fn.gradient.dot(d) < c2 * slope) {
@@ -81,11 +102,19 @@ Eigen::VectorXd Stabilise(const goals::GoalPlant& plant, Eigen::VectorXd x, int 
       t = std::isinf(hi) ? 2.0 * lo : 0.5 * (lo + hi);
       if (std::isinf(hi) && t == 0.0) t = 1.0;
     }
-    if (fn.value < best_value) {
-      best_value = fn.value;
-      best = xn;
+    if (fn.value < out.value) {
+      out.value = fn.value;
+      out.x = xn;
     }
-    if (!accepted && !(fn.value < f.value)) break;  // no progress along d
+    if (!accepted && !(fn.value < f.value)) {  // no progress along d
+      out.reason = "line search failed";
+      break;
+    }
+    stalled = (f.value - fn.value <= rel_tol * std::abs(f.value)) ? stalled + 1 : 0;
+    if (stall > 0 && stalled >= stall) {
+      out.reason = "stalled";
+      break;
+    }
     const Eigen::VectorXd s = xn - x, y = fn.gradient - f.gradient;
     const double sy = s.dot(y);
     if (sy > 0.0) {
@@ -97,7 +126,18 @@ Eigen::VectorXd Stabilise(const goals::GoalPlant& plant, Eigen::VectorXd x, int 
     x = xn;
     f = fn;
   }
-  for (int i = 0; i < n; ++i) best[i] = std::clamp(best[i], -bound, bound);
+  return out;
+}
+
+// Phase 1: BFGS on the (nonsmooth) spectral abscissa (HIFOO's stabilisation phase), stopping
+// as soon as alpha <= target; the best point seen, clamped to the bounds.
+Eigen::VectorXd Stabilise(const goals::GoalPlant& plant, const Eigen::VectorXd& x0, int nu, int ny,
+                          double target, double bound, int max_iterations = 300) {
+  Eigen::VectorXd best =
+      Bfgs([&](const Eigen::VectorXd& x) { return Abscissa(plant, x, nu, ny); }, x0, target,
+           max_iterations)
+          .x;
+  for (Eigen::Index i = 0; i < best.size(); ++i) best[i] = std::clamp(best[i], -bound, bound);
   return best;
 }
 
@@ -206,11 +246,38 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
   const double target = -options.stabilise_margin * radius;
 
   std::vector<tuner::TunerResult> results(starts.size());
+  std::vector<int> polish_evaluations(starts.size(), 0);
   std::mutex progress_mutex;
   auto run = [&](std::size_t s) {
     Eigen::VectorXd x = starts[s];
-    if (goals::ClosedLoopSpectralAbscissa(gp, Unvec(x, nu, ny), false).value > target) {
+    const double a0 = goals::ClosedLoopSpectralAbscissa(gp, Unvec(x, nu, ny), false).value;
+    if (a0 > target) {
       x = Stabilise(gp, x, nu, ny, target, options.gain_bound);
+      // Retries from perturbed points where BFGS stalled above the target (e.g. at K = 0 on a
+      // plant with a multiple open-loop eigenvalue on the axis, where the abscissa has no
+      // descent gradient): x + sigma N(0, I), sigma = start_scale * max(1, |x|_inf), drawn
+      // from a generator seeded with (seed, start), keeping the lowest abscissa.
+      std::mt19937_64 retry_rng(options.seed * 1000003u + s);
+      std::normal_distribution<double> retry_normal(0.0, 1.0);
+      double a = goals::ClosedLoopSpectralAbscissa(gp, Unvec(x, nu, ny), false).value;
+      for (int retry = 0; retry < options.stabilise_retries && a > target; ++retry) {
+        const double sigma = options.start_scale * std::max(1.0, x.cwiseAbs().maxCoeff());
+        Eigen::VectorXd y = x;
+        for (int i = 0; i < n; ++i) y[i] += sigma * retry_normal(retry_rng);
+        y = Stabilise(gp, y, nu, ny, target, options.gain_bound);
+        const double ay = goals::ClosedLoopSpectralAbscissa(gp, Unvec(y, nu, ny), false).value;
+        if (ay < a) {
+          a = ay;
+          x = y;
+        }
+      }
+      if (options.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        options.progress(fmt::format("{} start {}:  stabilise: abscissa {:.4g} -> {:.4g} (target {:.4g})",
+                                     original.name, s, a0,
+                                     goals::ClosedLoopSpectralAbscissa(gp, Unvec(x, nu, ny), false).value,
+                                     target));
+      }
     }
     tuner::TuningProblem p = problem;
     p.initial = x;
@@ -229,6 +296,47 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
       };
     }
     results[s] = tuner::Tune(p, to);
+    // The polish starts from the tuner's point when it is stable, else from the phase-1 point
+    // (the tuner can end unstable where the grid hides a peak of a pole near the axis).
+    const bool tuner_stable = results[s].certified.stable;
+    const Eigen::VectorXd from = tuner_stable ? results[s].x : x;
+    const bool from_stable =
+        tuner_stable || goals::ClosedLoopSpectralAbscissa(gp, Unvec(x, nu, ny), false).value <
+                            -options.min_decay;
+    if (options.polish_iterations > 0 && from_stable) {
+      // Phase 3: BFGS on the exact norm from the tuner's point (HIFOO's optimisation phase).
+      const goals::Goal& goal = p.points[0].goals[0];
+      const double bound = options.gain_bound, decay = options.min_decay;
+      auto norm = [&](const Eigen::VectorXd& x) {
+        ValueAt v{std::numeric_limits<double>::infinity(), Eigen::VectorXd::Zero(x.size())};
+        if (x.cwiseAbs().maxCoeff() > bound) return v;
+        const Eigen::MatrixXd K = Unvec(x, nu, ny);
+        if (!(goals::ClosedLoopSpectralAbscissa(gp, K, false).value < -decay)) return v;
+        const goals::GoalValue g = goal.CertifiedWithGradient(K);
+        if (!std::isfinite(g.value) || g.dK.size() != x.size()) return v;
+        v.value = g.value;
+        v.gradient = Vec(g.dK);
+        return v;
+      };
+      const double before = tuner_stable ? results[s].certified.worst_soft
+                                         : std::numeric_limits<double>::infinity();
+      const BfgsResult b = Bfgs(norm, from, -std::numeric_limits<double>::infinity(),
+                                options.polish_iterations, options.polish_tolerance,
+                                options.polish_stall);
+      const tuner::CertifiedValues c = tuner::Certify(p, b.x);
+      const bool better = c.stable && c.worst_soft < before;
+      if (better) {
+        results[s].x = b.x;
+        results[s].certified = c;
+      }
+      polish_evaluations[s] = b.evaluations;
+      if (options.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        options.progress(fmt::format("{} start {}:  polish: Soft = {:.6g} -> {:.6g}{}, evaluations = {}, iterations = {} ({})",
+                                     original.name, s, before, c.worst_soft,
+                                     better ? "" : " (kept)", b.evaluations, b.iterations, b.reason));
+      }
+    }
   };
   tuner::ParallelFor(static_cast<int>(starts.size()), options.threads,
                      [&](int s) { run(static_cast<std::size_t>(s)); });
@@ -242,6 +350,7 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
   for (const auto& r : results) {
     for (const auto& sr : r.starts) out.evaluations += sr.evaluations;
   }
+  for (int e : polish_evaluations) out.evaluations += e;
   out.K = Unvec(results[best].x, nu, ny);
   out.tuner_norm = results[best].certified.worst_soft;
   const lti::HinfNormResult h = lti::HinfNorm(plant.CloseLoop(out.K));

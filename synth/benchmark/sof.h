@@ -22,6 +22,12 @@
 //   phase 2: tuner::Tune from that point (random_starts = 0 inside the tuner: the starts are
 //           ours), the epigraph problem on a frequency grid, certified with exact norms and
 //           refined at the certified peaks.
+//   phase 3 (stable starts only): BFGS with the weak-Wolfe line search on the exact norm
+//           f(K) = ||T_zw(K)||_inf (+inf unless alpha(K) < -min_decay and |K_ij| <= gain_bound),
+//           gradient at the peak frequency (goal.h CertifiedWithGradient), from the tuner's
+//           point: HIFOO's own optimisation phase, which keeps descending on the nonsmooth max
+//           where SLSQP on the grid constraints stops (on its x tolerance, or at a grid point
+//           set that hides a peak). Kept when it lowers the certified norm.
 //   result:  the best start by (stable, smallest certified norm, lowest index).
 // Starts run on `threads` threads; every start is computed independently and the choice is
 // ordered, so the result (the bytes of K) is the same for any thread count.
@@ -56,12 +62,19 @@ struct SofOptions {
   double gain_bound = 1e4;      // |K_ij| <= gain_bound
   double min_decay = 1e-7;      // stability: max Re(p) <= -min_decay (the tuner's default)
   double stabilise_margin = 1e-3;  // phase 1 stops at alpha <= -margin * max(1, max|eig(A)|)
+  int stabilise_retries = 4;    // phase 1 from perturbed points while above the target
   int grid_points = 40;         // log-spaced points per decade range (plus DC and |poles|)
   // Inner solver: SLSQP, x tolerance 1e-8 (1e-7, the tuner default, stops AC1 at 2.5e-8).
   tuner::InnerOptions inner{tuner::Solver::kSlsqp, 400, 1e-8};
   bool pointwise_epigraph = true;  // one constraint per grid frequency (tuner.h)
   int exact_peak_from_round = 2;  // then the exact norm as a row too (tuner.h)
   int max_refinements = 8;
+  // Phase 3 (0 iterations: off): BFGS on the exact norm from each stable start's tuner
+  // point, stopping after polish_stall consecutive steps that each lower the norm by at most
+  // polish_tolerance (relative).
+  int polish_iterations = 1000;
+  double polish_tolerance = 1e-7;
+  int polish_stall = 5;
   // Progress lines, called from one thread at a time, never when null.
   std::function<void(const std::string&)> progress;
 };
