@@ -115,10 +115,20 @@ double WeightedGainGoal::Sigma(const lti::FrequencyResponse& response, double w,
     u = Eigen::VectorXcd::Constant(1, sigma > 0 ? t / sigma : std::complex<double>(1.0));
     v = Eigen::VectorXcd::Constant(1, 1.0);
   } else {
-    Eigen::JacobiSVD<Mat> svd(T, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    sigma = svd.singularValues()(0);
-    u = svd.matrixU().col(0);
-    v = svd.matrixV().col(0);
+    // Top singular triplet from the smaller Gram matrix (4): v (or u) its top eigenvector,
+    // then u = T v / ||T v|| and sigma = ||T v|| (or v = T^H u / ||T^H u||).
+    const bool tall = T.rows() >= T.cols();
+    const Mat gram = tall ? Mat(T.adjoint() * T) : Mat(T * T.adjoint());
+    const Eigen::SelfAdjointEigenSolver<Mat> es(gram);
+    const Eigen::Index top = gram.rows() - 1;  // eigenvalues in increasing order
+    const Eigen::VectorXcd e = es.eigenvectors().col(top);
+    const Eigen::VectorXcd te = tall ? Eigen::VectorXcd(T * e) : Eigen::VectorXcd(T.adjoint() * e);
+    sigma = te.norm();
+    const Eigen::VectorXcd other =
+        sigma > 0.0 ? Eigen::VectorXcd(te / sigma)
+                    : Eigen::VectorXcd(Eigen::VectorXcd::Unit(tall ? T.rows() : T.cols(), 0));
+    u = tall ? other : e;
+    v = tall ? e : other;
   }
   if (dK != nullptr) {
     const int nu = weighted_.nu(), ny = weighted_.ny();

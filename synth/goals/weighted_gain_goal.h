@@ -28,6 +28,12 @@
 //    This is the (Clarke) gradient of the active grid point; the tuner treats the max as
 //    nonsmooth. A grid value is a lower bound of (1), never reported as the goal value.
 //    OnGrid does not test stability (the tuner constrains it separately).
+//    The top singular triplet of G's block T (nz x nw) comes from the smaller Gram matrix:
+//    for nz >= nw, v = the eigenvector of T^H T of the largest eigenvalue (Hermitian QR
+//    algorithm), sigma = ||T v||, u = T v / sigma; for nz < nw the same with T T^H and u.  (4)
+//    sigma = ||T v|| is accurate to machine precision relative to sigma (the Gram matrix
+//    squares only the small singular values' condition, not sigma_max's), and it costs a
+//    fraction of a full (Jacobi) SVD of T when T has tens of rows and columns.
 //  - Certified: the exact value of (1) from the H-infinity norm of the weighted closed loop
 //    in state space (Hamiltonian level-set method, synth/lti/hinf_norm.h) restricted to the
 //    band, +infinity when the closed loop is not asymptotically stable. Its peak frequency is
