@@ -58,8 +58,9 @@ StartResult RunStart(TuningProblem problem, int index, const std::string& label,
     std::lock_guard<std::mutex> lock(progress_mutex);
     options.progress(line);
   };
-  Eigen::VectorXd best_x;
-  CertifiedValues best_certified;
+  // The start point competes as round -1 (tuner.h).
+  Eigen::VectorXd best_x = x0;
+  CertifiedValues best_certified = Certify(problem, x0);
   for (int round = 0; round <= options.max_refinements; ++round) {
     // Built each round: in pointwise form the row count follows the (refined) grids.
     const bool exact_peak =
@@ -72,9 +73,12 @@ StartResult RunStart(TuningProblem problem, int index, const std::string& label,
     r.status = inner.status;
     r.x = z.head(n);
     r.certified = Certify(problem, r.x);
-    if (round == 0 || Better(r.certified, best_certified)) {
+    if (Better(r.certified, best_certified)) {
       best_x = r.x;
       best_certified = r.certified;
+    } else if (!r.certified.stable ||
+               (r.certified.worst_hard <= 1.0 && r.certified.held_excess <= 0.0)) {
+      z.head(n) = best_x;  // the next round starts again from the best point (tuner.h)
     }
     // Compare certified and grid values; refine the grids where they differ.
     bool agree = true;

@@ -5,14 +5,18 @@
 //  for each start s (the given initial point, then `random_starts` seeded random points):
 //    repeat (at most max_refinements + 1 times):
 //      1. solve the epigraph problem (epigraph.h) on the current frequency grids with the
-//         inner solver (inner_solver.h), warm-started at the previous solution;
+//         inner solver (inner_solver.h), warm-started at the previous solution (see below);
 //      2. certify: every goal at every point evaluated exactly (goal.h Certified: exact
 //         H-infinity norms on the goal's band, closed-loop stability included);
 //      3. where certified and grid values differ by more than `grid_tolerance` (relative),
 //         or a hard goal is met on the grid but not exactly, add the certified peak frequency
 //         to that goal's grid; if none differs, stop.
-//  the start's result is its best round (certified values compared as between starts: a
-//  refined grid can lead the next round to a worse certified point);
+//  the start's result is its best round, the start point itself included as round -1
+//  (certified values compared as between starts: a refined grid can lead the next round to
+//  a worse certified point, and a step can put a peak between grid points); a round that is
+//  not better is discarded, and when it is unstable, or worse although it meets the hard
+//  goals and held bounds, the next round starts again from the best point (a round that only
+//  misses a hard goal on its certified value is where refinement continues from);
 //  keep the best start by: stable at every point, then hard goals <= 1, then the smallest
 //  certified worst soft value; ties go to the lower start index.
 //
