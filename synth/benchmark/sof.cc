@@ -57,19 +57,26 @@ struct BfgsResult {
 // point: the step is then bisected). Iteration: d = -H g; find t with
 //   f(x + t d) <= f(x) + c1 t g'd   and   g(x + t d)'d >= c2 g'd    (c1 = 1e-4, c2 = 0.5)
 // by doubling/bisection (at most 40 trials); then the BFGS update of the inverse Hessian H
-// with s = t d, y = g_new - g (skipped when s'y <= 0; H scaled by s'y / y'y after the first
-// step, as
-// HIFOO). Stops at f <= target, when no trial step decreases f, when `stall` consecutive
-// steps each decrease f by at most rel_tol |f|, or after max_iterations; returns the best
-// point seen.
+// with s = t d, y = g_new - g (skipped when s'y <= 0; H scaled by s'y / y'y at its first
+// update, as HIFOO).
+// The first trial step is shortened to length first_step: near the stability boundary the
+// gradient is huge, and 40 bisections of t = 1 along it may not get back to a decrease.
+// When `stall` consecutive steps each decrease f by at most rel_tol |f|, H is reset to the
+// identity (at most max_restarts times: BFGS on a nonsmooth f often crawls along a kink with
+// an ill-conditioned H, and a fresh gradient step escapes), and after that the run stops.
+// Also stops at f <= target, when no trial step decreases f, or after max_iterations; returns
+// the best point seen.
 BfgsResult Bfgs(const Objective& fun, Eigen::VectorXd x, double target, int max_iterations,
-                double rel_tol = 0.0, int stall = 0) {
+                double rel_tol = 0.0, int stall = 0,
+                double first_step = std::numeric_limits<double>::infinity(),
+                int max_restarts = 0) {
   const int n = static_cast<int>(x.size());
   ValueAt f = fun(x);
   BfgsResult out{x, f.value, 1};
   Eigen::MatrixXd H = Eigen::MatrixXd::Identity(n, n);
   constexpr double c1 = 1e-4, c2 = 0.5;
-  int stalled = 0;
+  int stalled = 0, restarts = 0;
+  bool fresh = true;  // H is the identity: scale it at the next update
   for (int it = 0; it < max_iterations && f.value > target; ++it) {
     out.iterations = it + 1;
     if (!std::isfinite(f.value) || !f.gradient.allFinite() || f.gradient.norm() == 0.0) {
@@ -84,6 +91,7 @@ BfgsResult Bfgs(const Objective& fun, Eigen::VectorXd x, double target, int max_
       slope = -f.gradient.squaredNorm();
     }
     double lo = 0.0, hi = std::numeric_limits<double>::infinity(), t = 1.0;
+    if (it == 0 && d.norm() > first_step) t = first_step / d.norm();
     bool accepted = false;
     Eigen::VectorXd xn;
     ValueAt fn{};
@@ -111,14 +119,24 @@ BfgsResult Bfgs(const Objective& fun, Eigen::VectorXd x, double target, int max_
       break;
     }
     stalled = (f.value - fn.value <= rel_tol * std::abs(f.value)) ? stalled + 1 : 0;
+    bool restart = false;
     if (stall > 0 && stalled >= stall) {
-      out.reason = "stalled";
-      break;
+      if (restarts >= max_restarts) {
+        out.reason = "stalled";
+        break;
+      }
+      ++restarts;  // restart from the identity (the iterate and the best point are kept)
+      stalled = 0;
+      restart = true;
     }
     const Eigen::VectorXd s = xn - x, y = fn.gradient - f.gradient;
     const double sy = s.dot(y);
-    if (sy > 0.0) {
-      if (it == 0) H *= sy / y.squaredNorm();
+    if (restart) {
+      H.setIdentity();
+      fresh = true;
+    } else if (sy > 0.0) {
+      if (fresh) H *= sy / y.squaredNorm();
+      fresh = false;
       const double rho = 1.0 / sy;
       const Eigen::MatrixXd V = Eigen::MatrixXd::Identity(n, n) - rho * s * y.transpose();
       H = V * H * V.transpose() + rho * s * s.transpose();
@@ -246,7 +264,7 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
   const double target = -options.stabilise_margin * radius;
 
   std::vector<tuner::TunerResult> results(starts.size());
-  std::vector<int> polish_evaluations(starts.size(), 0);
+  std::vector<int> extra_evaluations(starts.size(), 0);
   std::mutex progress_mutex;
   auto run = [&](std::size_t s) {
     Eigen::VectorXd x = starts[s];
@@ -295,46 +313,69 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
         options.progress(fmt::format("{} start {}:{}", original.name, s, line));
       };
     }
-    results[s] = tuner::Tune(p, to);
-    // The polish starts from the tuner's point when it is stable, else from the phase-1 point
-    // (the tuner can end unstable where the grid hides a peak of a pole near the axis).
-    const bool tuner_stable = results[s].certified.stable;
-    const Eigen::VectorXd from = tuner_stable ? results[s].x : x;
-    const bool from_stable =
-        tuner_stable || goals::ClosedLoopSpectralAbscissa(gp, Unvec(x, nu, ny), false).value <
-                            -options.min_decay;
-    if (options.polish_iterations > 0 && from_stable) {
-      // Phase 3: BFGS on the exact norm from the tuner's point (HIFOO's optimisation phase).
-      const goals::Goal& goal = p.points[0].goals[0];
-      const double bound = options.gain_bound, decay = options.min_decay;
-      auto norm = [&](const Eigen::VectorXd& x) {
-        ValueAt v{std::numeric_limits<double>::infinity(), Eigen::VectorXd::Zero(x.size())};
-        if (x.cwiseAbs().maxCoeff() > bound) return v;
-        const Eigen::MatrixXd K = Unvec(x, nu, ny);
-        if (!(goals::ClosedLoopSpectralAbscissa(gp, K, false).value < -decay)) return v;
-        const goals::GoalValue g = goal.CertifiedWithGradient(K);
-        if (!std::isfinite(g.value) || g.dK.size() != x.size()) return v;
-        v.value = g.value;
-        v.gradient = Vec(g.dK);
-        return v;
-      };
+    const goals::Goal& goal = p.points[0].goals[0];
+    const double bound = options.gain_bound, decay = options.min_decay;
+    // Phase 3's objective: the exact norm, +inf outside the stable set or the bounds.
+    auto norm = [&](const Eigen::VectorXd& y) {
+      ValueAt v{std::numeric_limits<double>::infinity(), Eigen::VectorXd::Zero(y.size())};
+      if (y.cwiseAbs().maxCoeff() > bound) return v;
+      const Eigen::MatrixXd K = Unvec(y, nu, ny);
+      if (!(goals::ClosedLoopSpectralAbscissa(gp, K, false).value < -decay)) return v;
+      const goals::GoalValue g = goal.CertifiedWithGradient(K);
+      if (!std::isfinite(g.value) || g.dK.size() != y.size()) return v;
+      v.value = g.value;
+      v.gradient = Vec(g.dK);
+      return v;
+    };
+    for (int cycle = 0; cycle <= options.polish_cycles; ++cycle) {
+      const auto t_tune = std::chrono::steady_clock::now();
+      double cycle_start = std::numeric_limits<double>::infinity();
+      if (cycle == 0) {
+        results[s] = tuner::Tune(p, to);
+      } else {
+        // Back to the tuner from the polished point, its peak frequency added to the grid:
+        // where BFGS stops at a kink of several equal peaks, SQP on the pointwise max sees
+        // every piece.
+        cycle_start = results[s].certified.worst_soft;
+        const goals::GoalValue peak = goal.Certified(Unvec(results[s].x, nu, ny));
+        p.points[0].goals[0].AddFrequency(peak.frequency);
+        p.initial = results[s].x;
+        const tuner::TunerResult again = tuner::Tune(p, to);
+        for (const auto& sr : again.starts) extra_evaluations[s] += sr.evaluations;
+        if (Better(again, results[s])) results[s] = again;
+      }
+      const auto t_polish = std::chrono::steady_clock::now();
+      if (options.polish_iterations <= 0) break;
+      // The polish starts from the tuner's point when it is stable, else from the phase-1
+      // point (the tuner can end unstable where the grid hides a peak of a pole near the axis).
+      const bool tuner_stable = results[s].certified.stable;
+      const Eigen::VectorXd from = tuner_stable ? results[s].x : x;
+      if (!tuner_stable && !std::isfinite(norm(from).value)) break;
       const double before = tuner_stable ? results[s].certified.worst_soft
                                          : std::numeric_limits<double>::infinity();
       const BfgsResult b = Bfgs(norm, from, -std::numeric_limits<double>::infinity(),
                                 options.polish_iterations, options.polish_tolerance,
-                                options.polish_stall);
+                                options.polish_stall, std::max(1.0, from.cwiseAbs().maxCoeff()),
+                                options.polish_restarts);
       const tuner::CertifiedValues c = tuner::Certify(p, b.x);
       const bool better = c.stable && c.worst_soft < before;
       if (better) {
         results[s].x = b.x;
         results[s].certified = c;
       }
-      polish_evaluations[s] = b.evaluations;
+      extra_evaluations[s] += b.evaluations;
       if (options.progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);
-        options.progress(fmt::format("{} start {}:  polish: Soft = {:.6g} -> {:.6g}{}, evaluations = {}, iterations = {} ({})",
-                                     original.name, s, before, c.worst_soft,
-                                     better ? "" : " (kept)", b.evaluations, b.iterations, b.reason));
+        options.progress(fmt::format(
+            "{} start {}:  polish {}: Soft = {:.6g} -> {:.6g}{}, evaluations = {}, iterations = {} "
+            "({}); seconds: tuner {:.2f}, polish {:.2f}",
+            original.name, s, cycle, before, c.worst_soft, better ? "" : " (kept)", b.evaluations,
+            b.iterations, b.reason, std::chrono::duration<double>(t_polish - t_tune).count(),
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t_polish).count()));
+      }
+      // Stop cycling when the cycle lowered the norm by less than polish_cycle_gain (relative).
+      if (!(results[s].certified.worst_soft < cycle_start * (1.0 - options.polish_cycle_gain))) {
+        if (cycle > 0) break;
       }
     }
   };
@@ -350,7 +391,7 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
   for (const auto& r : results) {
     for (const auto& sr : r.starts) out.evaluations += sr.evaluations;
   }
-  for (int e : polish_evaluations) out.evaluations += e;
+  for (int e : extra_evaluations) out.evaluations += e;
   out.K = Unvec(results[best].x, nu, ny);
   out.tuner_norm = results[best].certified.worst_soft;
   const lti::HinfNormResult h = lti::HinfNorm(plant.CloseLoop(out.K));

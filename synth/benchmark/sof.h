@@ -75,6 +75,11 @@ struct SofOptions {
   int polish_iterations = 1000;
   double polish_tolerance = 1e-7;
   int polish_stall = 5;
+  int polish_restarts = 3;      // BFGS restarts from H = I on a stall (then it stops)
+  // Further cycles of (tuner from the polished point with its peak frequency on the grid,
+  // then polish), while a cycle lowers the norm by more than polish_cycle_gain (relative).
+  int polish_cycles = 2;
+  double polish_cycle_gain = 1e-3;
   // Progress lines, called from one thread at a time, never when null.
   std::function<void(const std::string&)> progress;
 };
