@@ -327,16 +327,15 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
       v.gradient = Vec(g.dK);
       return v;
     };
+    double floor_value = std::numeric_limits<double>::infinity();
     for (int cycle = 0; cycle <= options.polish_cycles; ++cycle) {
       const auto t_tune = std::chrono::steady_clock::now();
-      double cycle_start = std::numeric_limits<double>::infinity();
       if (cycle == 0) {
         results[s] = tuner::Tune(p, to);
       } else {
         // Back to the tuner from the polished point, its peak frequency added to the grid:
         // where BFGS stops at a kink of several equal peaks, SQP on the pointwise max sees
         // every piece.
-        cycle_start = results[s].certified.worst_soft;
         const goals::GoalValue peak = goal.Certified(Unvec(results[s].x, nu, ny));
         p.points[0].goals[0].AddFrequency(peak.frequency);
         p.initial = results[s].x;
@@ -353,7 +352,11 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
       if (!tuner_stable && !std::isfinite(norm(from).value)) break;
       const double before = tuner_stable ? results[s].certified.worst_soft
                                          : std::numeric_limits<double>::infinity();
-      const BfgsResult b = Bfgs(norm, from, -std::numeric_limits<double>::infinity(),
+      // Target: polish_floor times the start's first finite norm. A norm still falling
+      // geometrically there tends to an infimum of 0 that no gain attains (a cheap-control
+      // limit); further digits cost evaluations without changing the design.
+      if (!std::isfinite(floor_value)) floor_value = options.polish_floor * norm(from).value;
+      const BfgsResult b = Bfgs(norm, from, floor_value,
                                 options.polish_iterations, options.polish_tolerance,
                                 options.polish_stall, std::max(1.0, from.cwiseAbs().maxCoeff()),
                                 options.polish_restarts);
@@ -373,10 +376,10 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
             b.iterations, b.reason, std::chrono::duration<double>(t_polish - t_tune).count(),
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t_polish).count()));
       }
-      // Stop cycling when the cycle lowered the norm by less than polish_cycle_gain (relative).
-      if (!(results[s].certified.worst_soft < cycle_start * (1.0 - options.polish_cycle_gain))) {
-        if (cycle > 0) break;
-      }
+      // Cycle again only while the polish lowered the tuner's value by more than
+      // polish_cycle_gain (relative): otherwise the tuner's point is where BFGS stops too.
+      if (!(c.stable && c.worst_soft < before * (1.0 - options.polish_cycle_gain))) break;
+      if (results[s].certified.worst_soft <= floor_value) break;
     }
   };
   tuner::ParallelFor(static_cast<int>(starts.size()), options.threads,

@@ -11,23 +11,32 @@
 // major: x[c * nu + r] = K(r, c)), one soft goal ||T_zw||_inf (goals::Goal with a kGain
 // requirement and no weight on the plain plant) and the tuner's stability constraint.
 //
-// Algorithm (two phases per start, as HIFOO does):
+// Algorithm (per start: HIFOO's two phases with the tuner between them):
 //   starts: start 0 is K = 0; starts 1..random_starts have entries K_ij = start_scale * N(0, 1)
 //           drawn in order from one std::mt19937_64 seeded with `seed`.
 //   phase 1 (only for a start whose closed loop is not stable with margin): minimise the
 //           spectral abscissa alpha(K) = max Re eig(A + B2 K C2) by BFGS with a weak-Wolfe line
 //           search (A. S. Lewis and M. L. Overton, "Nonsmooth optimization via quasi-Newton
 //           methods", Math. Prog. 141, 2013: HIFOO's own method), stopping as soon as
-//           alpha <= -stabilise_margin.
+//           alpha <= -stabilise_margin * max(1, max|eig(A)|). While BFGS stalls above that
+//           target (no descent gradient, e.g. a multiple eigenvalue at the origin for K = 0),
+//           up to stabilise_retries more runs from K + sigma N(0, I), sigma = start_scale *
+//           max(1, |K|_inf) (a generator seeded with (seed, start)); the lowest alpha is kept.
 //   phase 2: tuner::Tune from that point (random_starts = 0 inside the tuner: the starts are
 //           ours), the epigraph problem on a frequency grid, certified with exact norms and
 //           refined at the certified peaks.
-//   phase 3 (stable starts only): BFGS with the weak-Wolfe line search on the exact norm
+//   phase 3: BFGS with the weak-Wolfe line search on the exact norm
 //           f(K) = ||T_zw(K)||_inf (+inf unless alpha(K) < -min_decay and |K_ij| <= gain_bound),
 //           gradient at the peak frequency (goal.h CertifiedWithGradient), from the tuner's
-//           point: HIFOO's own optimisation phase, which keeps descending on the nonsmooth max
-//           where SLSQP on the grid constraints stops (on its x tolerance, or at a grid point
-//           set that hides a peak). Kept when it lowers the certified norm.
+//           point (from the phase-1 point if the tuner ended unstable): HIFOO's optimisation
+//           phase, which keeps descending on the nonsmooth max where SLSQP on the grid
+//           constraints stops (on its x tolerance, or at a grid that hides a peak). Kept when
+//           it lowers the certified norm; it and the cycles below stop at polish_floor times
+//           the start's first phase-3 norm (a norm that falls that far tends to an infimum 0
+//           that no gain attains). While it lowers the tuner's norm by more than
+//           polish_cycle_gain, up to polish_cycles more cycles of phase 2 (from the polished
+//           point, its peak frequency added to the grid) and phase 3: BFGS stops at a kink
+//           where several peaks are equal, which the pointwise epigraph resolves.
 //   result:  the best start by (stable, smallest certified norm, lowest index).
 // Starts run on `threads` threads; every start is computed independently and the choice is
 // ordered, so the result (the bytes of K) is the same for any thread count.
@@ -68,16 +77,18 @@ struct SofOptions {
   tuner::InnerOptions inner{tuner::Solver::kSlsqp, 400, 1e-8};
   bool pointwise_epigraph = true;  // one constraint per grid frequency (tuner.h)
   int exact_peak_from_round = 2;  // then the exact norm as a row too (tuner.h)
-  int max_refinements = 8;
+  int max_refinements = 4;
   // Phase 3 (0 iterations: off): BFGS on the exact norm from each stable start's tuner
   // point, stopping after polish_stall consecutive steps that each lower the norm by at most
   // polish_tolerance (relative).
-  int polish_iterations = 1000;
+  int polish_iterations = 300;
   double polish_tolerance = 1e-7;
   int polish_stall = 5;
-  int polish_restarts = 3;      // BFGS restarts from H = I on a stall (then it stops)
+  double polish_floor = 1e-6;   // phase 3 stops below this times the start's first norm
+  int polish_restarts = 1;      // BFGS restarts from H = I on a stall (then it stops)
   // Further cycles of (tuner from the polished point with its peak frequency on the grid,
-  // then polish), while a cycle lowers the norm by more than polish_cycle_gain (relative).
+  // then polish), while the polish lowers the tuner's norm by more than polish_cycle_gain
+  // (relative).
   int polish_cycles = 2;
   double polish_cycle_gain = 1e-3;
   // Progress lines, called from one thread at a time, never when null.
