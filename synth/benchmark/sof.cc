@@ -305,6 +305,7 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
     to.threads = 1;
     to.inner = options.inner;
     to.max_refinements = options.max_refinements;
+    to.guard_rounds = true;
     to.pointwise_epigraph = options.pointwise_epigraph;
     to.exact_peak_from_round = options.exact_peak_from_round;
     if (options.progress) {

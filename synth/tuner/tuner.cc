@@ -58,9 +58,10 @@ StartResult RunStart(TuningProblem problem, int index, const std::string& label,
     std::lock_guard<std::mutex> lock(progress_mutex);
     options.progress(line);
   };
-  // The start point competes as round -1 (tuner.h).
+  // With guard_rounds, the start point competes as round -1 (tuner.h).
   Eigen::VectorXd best_x = x0;
-  CertifiedValues best_certified = Certify(problem, x0);
+  CertifiedValues best_certified;
+  if (options.guard_rounds) best_certified = Certify(problem, x0);
   for (int round = 0; round <= options.max_refinements; ++round) {
     // Built each round: in pointwise form the row count follows the (refined) grids.
     const bool exact_peak =
@@ -73,11 +74,12 @@ StartResult RunStart(TuningProblem problem, int index, const std::string& label,
     r.status = inner.status;
     r.x = z.head(n);
     r.certified = Certify(problem, r.x);
-    if (Better(r.certified, best_certified)) {
+    if ((round == 0 && !options.guard_rounds) || Better(r.certified, best_certified)) {
       best_x = r.x;
       best_certified = r.certified;
-    } else if (!r.certified.stable ||
-               (r.certified.worst_hard <= 1.0 && r.certified.held_excess <= 0.0)) {
+    } else if (options.guard_rounds &&
+               (!r.certified.stable ||
+                (r.certified.worst_hard <= 1.0 && r.certified.held_excess <= 0.0))) {
       z.head(n) = best_x;  // the next round starts again from the best point (tuner.h)
     }
     // Compare certified and grid values; refine the grids where they differ.

@@ -11,12 +11,13 @@
 //      3. where certified and grid values differ by more than `grid_tolerance` (relative),
 //         or a hard goal is met on the grid but not exactly, add the certified peak frequency
 //         to that goal's grid; if none differs, stop.
-//  the start's result is its best round, the start point itself included as round -1
-//  (certified values compared as between starts: a refined grid can lead the next round to
-//  a worse certified point, and a step can put a peak between grid points); a round that is
-//  not better is discarded, and when it is unstable, or worse although it meets the hard
-//  goals and held bounds, the next round starts again from the best point (a round that only
-//  misses a hard goal on its certified value is where refinement continues from);
+//  the start's result is its best round (certified values compared as between starts: a
+//  refined grid can lead the next round to a worse certified point, and a step can put a
+//  peak between grid points). With guard_rounds, the start point itself competes as round
+//  -1, and a round that is not better and is unstable, or worse although it meets the hard
+//  goals and held bounds, does not become the next warm start: the next round starts again
+//  from the best point (a round that only misses a hard goal on its certified value is
+//  where refinement continues from);
 //  keep the best start by: stable at every point, then hard goals <= 1, then the smallest
 //  certified worst soft value; ties go to the lower start index.
 //
@@ -61,6 +62,10 @@ struct TunerOptions {
   double lexicographic_active_tolerance = 1e-3;  // relative: "active" pairs and "improved"
   double grid_tolerance = 1e-4;    // relative agreement of grid and certified values
   int max_refinements = 8;
+  // Guarded rounds (above): the start point competes as round -1 and a discarded round does
+  // not become the next warm start. Off by default, as before (the designs of the generated
+  // headers were tuned without it); SolveSof turns it on.
+  bool guard_rounds = false;
   // The pointwise epigraph (epigraph.h): one constraint per grid frequency. Better minimax
   // solutions for problems with few goals and models (e.g. benchmark plants); off by default.
   bool pointwise_epigraph = false;
