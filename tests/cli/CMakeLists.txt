@@ -33,7 +33,13 @@ foreach(config_file ${ftc_design_configs})
   set_tests_properties(generated_${config}_up_to_date PROPERTIES TIMEOUT 600
                        FIXTURES_SETUP generated_${config}_run)
   # Determinism (docs/decisions.md): a second run with one thread gives the same header and
-  # JSON report bytes as the up_to_date run (two threads), whose outputs it reuses.
+  # JSON report bytes as the up_to_date run (two threads), whose outputs it reuses. Checked in
+  # the Release build; the sanitizer build (FTC_SANITIZE) runs every synthesis once under ASan
+  # and UBSan in the up_to_date test, and a second, one-thread run there (2-4 min each) would
+  # check nothing the Release run does not.
+  if(FTC_SANITIZE)
+    continue()
+  endif()
   add_test(NAME generated_${config}_deterministic
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftcsynth>
                    -DCONFIG=${config_file}
