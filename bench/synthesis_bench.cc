@@ -3,6 +3,7 @@
 //   build/bench/bench_synthesis --benchmark_repetitions=1
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <string>
 
 #include "synth/config/design_config.h"
@@ -23,44 +24,43 @@ ftc::config::DesignConfig PaperProblem() {
   return config;
 }
 
+// The tuner options of a configuration's synthesis section (as `ftcsynth --config` sets them).
+ftc::tuner::TunerOptions OptionsOf(const ftc::config::DesignConfig& config) {
+  ftc::tuner::TunerOptions options;
+  options.random_starts = config.starts;
+  options.seed = config.seed;
+  options.lexicographic_stages = config.lexicographic_stages;
+  return options;
+}
+
+// Times the synthesis of `config`; counter worst_soft: the largest certified soft value.
+void TimeSynthesis(benchmark::State& state, const ftc::config::DesignConfig& config) {
+  const ftc::tuner::TunerOptions options = OptionsOf(config);
+  double worst = 0.0;
+  for (auto _ : state) {
+    const ftc::design::SynthesisResult r = ftc::design::Synthesize(config, options);
+    worst = 0.0;
+    for (const auto& l : r.loops) worst = std::max(worst, l.result.certified.worst_soft);
+    benchmark::DoNotOptimize(r.schedule.loops.data());
+  }
+  state.counters["worst_soft"] = worst;
+}
+
 // The paper's problem with `models` design points in [0, 0.8] and `points` grid frequencies.
 void BM_PaperSynthesis(benchmark::State& state) {
   ftc::config::DesignConfig config = PaperProblem();
   const int models = static_cast<int>(state.range(0));
   config.design_gammas.clear();
   for (int k = 0; k < models; ++k) config.design_gammas.push_back(0.8 * k / (models - 1));
-  ftc::tuner::TunerOptions options;
-  options.random_starts = config.starts;
-  options.seed = config.seed;
-  options.lexicographic_stages = config.lexicographic_stages;
-  double worst = 0.0;
-  for (auto _ : state) {
-    const ftc::design::SynthesisResult r = ftc::design::Synthesize(config, options);
-    worst = 0.0;
-    for (const auto& l : r.loops) worst = std::max(worst, l.result.certified.worst_soft);
-    benchmark::DoNotOptimize(r.schedule.loops.data());
-  }
+  TimeSynthesis(state, config);
   state.counters["models"] = models;
-  state.counters["worst_soft"] = worst;
 }
 BENCHMARK(BM_PaperSynthesis)->Arg(17)->Arg(33)->Arg(65)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The committed design (models/hexa.yaml as it is: the paper's problem on loop models with the
 // rotors' speed lag, one more state per loop model).
 void BM_CommittedHexaSynthesis(benchmark::State& state) {
-  const ftc::config::DesignConfig config = ftc::config::LoadDesignConfig(kConfig);
-  ftc::tuner::TunerOptions options;
-  options.random_starts = config.starts;
-  options.seed = config.seed;
-  options.lexicographic_stages = config.lexicographic_stages;
-  double worst = 0.0;
-  for (auto _ : state) {
-    const ftc::design::SynthesisResult r = ftc::design::Synthesize(config, options);
-    worst = 0.0;
-    for (const auto& l : r.loops) worst = std::max(worst, l.result.certified.worst_soft);
-    benchmark::DoNotOptimize(r.schedule.loops.data());
-  }
-  state.counters["worst_soft"] = worst;
+  TimeSynthesis(state, ftc::config::LoadDesignConfig(kConfig));
 }
 BENCHMARK(BM_CommittedHexaSynthesis)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -68,9 +68,7 @@ BENCHMARK(BM_CommittedHexaSynthesis)->Unit(benchmark::kMillisecond)->UseRealTime
 // with 0 (plain min-max, as systune), 1, 2 and 4 stages after the min-max one.
 void BM_PaperSynthesisStages(benchmark::State& state) {
   const ftc::config::DesignConfig config = PaperProblem();
-  ftc::tuner::TunerOptions options;
-  options.random_starts = config.starts;
-  options.seed = config.seed;
+  ftc::tuner::TunerOptions options = OptionsOf(config);
   options.lexicographic_stages = static_cast<int>(state.range(0));
   double worst_x_pitch_after_first = 0.0;
   int evaluations = 0;
