@@ -143,7 +143,7 @@ UncertaintyConfig ParseUncertainty(const io::Node& u, double motor_tau) {
   for (const std::string& key : u.Keys()) {
     const io::Node n = u[key];
     if (key == "search") {
-      n.ExpectOnlyKeys({"rounds", "tolerance", "starts"});
+      n.ExpectOnlyKeys({"rounds", "tolerance", "starts", "initial"});
       if (const auto r = n.Optional("rounds")) {
         const long v = r->AsInt();
         if (v < 0 || v > 20) r->Fail("rounds must be between 0 and 20");
@@ -158,6 +158,11 @@ UncertaintyConfig ParseUncertainty(const io::Node& u, double motor_tau) {
         const long v = s->AsInt();
         if (v < 1 || v > 100) s->Fail("starts must be between 1 and 100");
         out.search_starts = static_cast<int>(v);
+      }
+      if (const auto i = n.Optional("initial")) {
+        const std::string v = i->AsString();
+        if (v != "corners" && v != "nominal") i->Fail("initial must be corners or nominal");
+        out.start_from_corners = v == "corners";
       }
       continue;
     }

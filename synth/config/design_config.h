@@ -95,6 +95,10 @@ struct UncertaintyConfig {
   int rounds = 4;                      // tuning rounds after the first, at most
   double tolerance = 0.01;             // a point joins when worse than (1 + tol) x tuned worst
   int search_starts = 3;               // local worst-case searches per round
+  // The parameter points of the first round: the nominal and the box's 2^d corners (true), or
+  // the nominal alone (false: the search adds the worst points one by one, for boxes whose
+  // corners would be too many models).
+  bool start_from_corners = true;
 
   bool empty() const { return ranges.empty(); }
 };

@@ -54,6 +54,7 @@ std::vector<config::UncertainRange> LoopRanges(const config::DesignConfig& confi
 std::vector<multicopter::ParameterFactors> InitialParameterPoints(const config::DesignConfig& config,
                                                                   const config::LoopConfig& loop) {
   std::vector<multicopter::ParameterFactors> out(1);  // the nominal
+  if (!config.uncertainty.start_from_corners) return out;
   const std::vector<multicopter::ParameterFactors> corners = BoxCorners(LoopRanges(config, loop));
   out.insert(out.end(), corners.begin(), corners.end());
   return out;

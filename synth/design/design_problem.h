@@ -63,8 +63,8 @@ std::vector<config::UncertainRange> LoopRanges(const config::DesignConfig& confi
 std::vector<multicopter::ParameterFactors> BoxCorners(
     const std::vector<config::UncertainRange>& ranges);
 // The parameter points a robust design starts from: the nominal airframe, then BoxCorners of
-// LoopRanges. Only the nominal
-// without uncertainty.
+// LoopRanges unless the configuration starts from the nominal alone
+// (UncertaintyConfig::start_from_corners). Only the nominal without uncertainty.
 std::vector<multicopter::ParameterFactors> InitialParameterPoints(const config::DesignConfig& config,
                                                                   const config::LoopConfig& loop);
 // Appends a parameter point: its models at every design gamma.

@@ -69,6 +69,16 @@ WorstCase SearchWorstCase(const LoopDesign& design, const std::vector<double>& g
   }
   if (starts < 1) throw std::invalid_argument("SearchWorstCase: starts must be >= 1");
   const unsigned d = static_cast<unsigned>(ranges.size());
+  // The corners first: the models are often monotone in each parameter (an input gain, a lag),
+  // so a corner is often the worst point, and the local searches below need not reach it.
+  for (const multicopter::ParameterFactors& f : BoxCorners(ranges)) {
+    const double j = WorstAtParameterPoint(design, gammas, f, x);
+    ++best.evaluations;
+    if (j > best.value) {
+      best.value = j;
+      best.factors = f;
+    }
+  }
   SearchData data{&design, &gammas, &ranges, &x, &best};
   std::mt19937_64 rng(seed);
   for (int s = 0; s < starts; ++s) {
@@ -109,16 +119,11 @@ BoxEvaluation EvaluateOverBox(const config::DesignConfig& config, const config::
   BoxEvaluation out;
   out.loop = loop.name;
   out.nominal = WorstAtParameterPoint(design, config.design_gammas, {}, x);
-  const std::vector<config::UncertainRange> ranges = LoopRanges(config, loop);
-  out.worst = SearchWorstCase(design, config.design_gammas, ranges, x,
+  out.worst = SearchWorstCase(design, config.design_gammas, LoopRanges(config, loop), x,
                               config.uncertainty.search_starts, config.seed);
-  for (const auto& f : InitialParameterPoints(config, loop)) {
-    const double j = WorstAtParameterPoint(design, config.design_gammas, f, x);
-    if (j > out.worst.value) {
-      out.worst.value = j;
-      out.worst.factors = f;
-    }
-    ++out.worst.evaluations;
+  if (out.nominal > out.worst.value) {
+    out.worst.value = out.nominal;
+    out.worst.factors = {};
   }
   return out;
 }

@@ -8,13 +8,16 @@
 //             if J(x_r, p*) > (1 + tol) J_r and r < rounds:  P_{r+1} = P_r + {p*}, next round
 //             else stop
 //
+// (P_0 is the nominal alone when the configuration says `initial: nominal`: the rounds then add
+// the worst points one at a time instead of all 2^d corners.)
+//
 // J(x, p) is the worst soft goal value over every design gamma of the loop's models at p with
 // the gains x (exact norms: tuner::Certify), or kInfeasibleValue when a model at p is unstable
-// or a hard goal exceeds 1. The search maximises J over B, normalised to [0, 1]^d, with NLopt's
-// bounded derivative-free Subplex (LN_SBPLX) from the box centre and further seeded uniform
-// starts (a 64-bit Mersenne twister, the configuration's seed), each at most
-// 20 + 10 d evaluations. A local search can miss a worse point; the tests compare with a
-// dense grid of the box.
+// or a hard goal exceeds 1. The search evaluates J at the 2^d corners of B (d <= 6), then
+// maximises J over B, normalised to [0, 1]^d, with NLopt's bounded derivative-free Subplex
+// (LN_SBPLX) from the box centre and further seeded uniform starts (a 64-bit Mersenne twister,
+// the configuration's seed), each at most 20 + 10 d evaluations. A local search can miss a
+// worse point; the tests compare with a dense grid of the box.
 //
 // The tuner only receives more models: it knows nothing of parameters.
 #include <Eigen/Dense>
@@ -49,8 +52,8 @@ WorstCase SearchWorstCase(const LoopDesign& design, const std::vector<double>& g
                           const Eigen::VectorXd& x, int starts, std::uint64_t seed);
 
 // The worst soft value over the loop's box for given gains (any design's, e.g. a nominal one):
-// the larger of J at the nominal point and the corners (InitialParameterPoints) and of the
-// search's worst (`starts` local searches). Throws std::invalid_argument when the gains' degree
+// the larger of J at the nominal point and of the search's worst (the corners and `starts`
+// local searches). Throws std::invalid_argument when the gains' degree
 // is not the loop's. With no range for the loop: J at the nominal point.
 struct BoxEvaluation {
   std::string loop;

@@ -77,7 +77,7 @@ TEST(DesignConfig, Uncertainty) {
   EXPECT_TRUE(LoadDesignConfigString(text, "t.yaml").uncertainty.empty());
   const DesignConfig c = LoadDesignConfigString(
       text + "uncertainty:\n  mass: [0.8, 1.5]\n  motor_tau: [0.5, 2]\n"
-             "  search: {rounds: 2, tolerance: 0.05, starts: 4}\n",
+             "  search: {rounds: 2, tolerance: 0.05, starts: 4, initial: nominal}\n",
       "t.yaml");
   ASSERT_EQ(c.uncertainty.ranges.size(), 2u);
   EXPECT_EQ(c.uncertainty.ranges[0].parameter, multicopter::UncertainParameter::kMass);
@@ -87,11 +87,13 @@ TEST(DesignConfig, Uncertainty) {
   EXPECT_EQ(c.uncertainty.rounds, 2);
   EXPECT_EQ(c.uncertainty.tolerance, 0.05);
   EXPECT_EQ(c.uncertainty.search_starts, 4);
+  EXPECT_FALSE(c.uncertainty.start_from_corners);
   // Defaults of the search.
   const DesignConfig d = LoadDesignConfigString(text + "uncertainty: {inertia_yy: [1, 1.5]}\n", "t.yaml");
   EXPECT_EQ(d.uncertainty.rounds, 4);
   EXPECT_EQ(d.uncertainty.tolerance, 0.01);
   EXPECT_EQ(d.uncertainty.search_starts, 3);
+  EXPECT_TRUE(d.uncertainty.start_from_corners);
 }
 
 TEST(DesignConfig, BadUncertainty) {

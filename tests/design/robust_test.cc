@@ -16,13 +16,15 @@ namespace {
 const std::string kRoot = FTC_SOURCE_DIR;
 using multicopter::UncertainParameter;
 
-config::DesignConfig SmallConfig(const std::string& uncertainty) {
+// K_0 fixed to the paper's nominal gains (fixed_k0) or free, starting from them.
+config::DesignConfig SmallConfig(const std::string& uncertainty, bool fixed_k0 = true) {
   const std::string text = "name: t\nrequirements: " + kRoot +
                            "/requirements/medium_multicopter.yaml\nmotor_tau: 0.0125\n"
                            "synthesis: {starts: 1, seed: 1, lexicographic_stages: 0}\n"
                            "design_gammas: [0, 0.4, 0.8]\nloops:\n"
-                           "  - name: z\n    degree: 1\n    fixed:\n"
-                           "      - {power: 0, gains: [9.6, 4.4, 8.0]}\n" +
+                           "  - name: z\n    degree: 1\n" +
+                           std::string(fixed_k0 ? "    fixed:\n      - {power: 0, gains: [9.6, 4.4, 8.0]}\n"
+                                                : "    initial: [[9.6, 4.4, 8.0]]\n") +
                            uncertainty;
   return config::LoadDesignConfigString(text, "t.yaml");
 }
@@ -170,6 +172,41 @@ TEST(Robust, EvaluateOverBoxAgreesWithTheRounds) {
   control::LoopGains wrong = r.schedule.loops[0];
   wrong.coefficients.pop_back();
   EXPECT_THROW(EvaluateOverBox(c, c.loops[0], wrong), std::invalid_argument);
+}
+
+TEST(Robust, RoundsFromTheNominalAddTheSearchsWorstPoints) {
+  // initial: nominal: round 0 tunes on the nominal airframe alone; each later round adds the
+  // previous round's worst point while it exceeds the tuned worst by more than the tolerance.
+  const config::DesignConfig c = SmallConfig(
+      "uncertainty:\n  mass: [0.6, 1.8]\n  motor_tau: [0.5, 2]\n"
+      "  search: {rounds: 4, starts: 1, initial: nominal}\n",
+      /*fixed_k0=*/false);
+  const SynthesisResult r = Synthesize(c, OneThread(c));
+  ASSERT_TRUE(r.feasible);
+  const LoopSynthesis& l = r.loops[0];
+  const std::vector<RobustRound>& rounds = l.robust_rounds;
+  ASSERT_GE(rounds.size(), 2u);  // the nominal design is worse somewhere in the box
+  ASSERT_EQ(l.parameter_points.size(), rounds.size());  // the nominal + one point per added round
+  EXPECT_EQ(l.parameter_points[0], multicopter::ParameterFactors{});
+  const double tol = c.uncertainty.tolerance;
+  for (std::size_t i = 0; i < rounds.size(); ++i) {
+    EXPECT_EQ(rounds[i].parameter_points, static_cast<int>(i) + 1);
+    EXPECT_EQ(rounds[i].models, 3 * (static_cast<int>(i) + 1));  // 3 fault levels per point
+    if (i + 1 < rounds.size()) {
+      EXPECT_TRUE(rounds[i].added);
+      EXPECT_GT(rounds[i].search_worst, (1.0 + tol) * rounds[i].tuned_worst);
+      EXPECT_EQ(l.parameter_points[i + 1], rounds[i].worst_point);
+    }
+  }
+  const RobustRound& last = rounds.back();
+  EXPECT_FALSE(last.added);
+  if (static_cast<int>(rounds.size()) <= c.uncertainty.rounds) {
+    EXPECT_LE(last.search_worst, (1.0 + tol) * last.tuned_worst);
+  }
+  // The robust gains are better over the box than the nominal design (round 0's), whose worst
+  // point the search found. (With K_0 fixed the worst point's value at gamma = 0 could be one
+  // that no free parameter moves; K_0 is free here.)
+  EXPECT_LT(l.robust_worst, rounds[0].search_worst);
 }
 
 TEST(Robust, RoundCapStopsTheLoop) {
