@@ -306,6 +306,7 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
     to.inner = options.inner;
     to.max_refinements = options.max_refinements;
     to.guard_rounds = true;
+    to.stabilise = tuner::TunerOptions::Stabilise::kOff;  // phase 1 above stabilised the start; a round that leaves stability is discarded
     to.pointwise_epigraph = options.pointwise_epigraph;
     to.exact_peak_from_round = options.exact_peak_from_round;
     if (options.progress) {

@@ -8,6 +8,8 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_library(ftc_tuner
   epigraph.cc
   inner_solver.cc
+  nonsmooth_bfgs.cc
+  stabilise.cc
   tuner.cc
 )
 add_library(ftc::tuner ALIAS ftc_tuner)

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "synth/tuner/parallel_for.h"
+#include "synth/tuner/stabilise.h"
 
 namespace ftc::tuner {
 namespace {
@@ -46,7 +47,7 @@ std::vector<Eigen::VectorXd> StartPoints(const TuningProblem& p, const TunerOpti
 // tuner.h.
 StartResult RunStart(TuningProblem problem, int index, const std::string& label,
                      const Eigen::VectorXd& x0, const TunerOptions& options,
-                     std::mutex& progress_mutex) {
+                     std::mutex& progress_mutex, bool stabilise = false) {
   const int n = problem.num_params;
   StartResult r;
   r.start = index;
@@ -111,6 +112,19 @@ StartResult RunStart(TuningProblem problem, int index, const std::string& label,
                     r.certified.stable ? "yes" : "no", inner.evaluations, inner.status,
                     agree ? "" : " (grids refined)"));
     r.refinements = round;
+    if (round == 0 && stabilise && !r.certified.stable && round < options.max_refinements) {
+      // The stabilisation phase (stabilise.h) from the less unstable of x0 and this round's point.
+      const double a0 = WorstSpectralAbscissa(problem, x0), a1 = WorstSpectralAbscissa(problem, r.x);
+      const StabiliseResult st =
+          Stabilise(problem, a1 < a0 ? r.x : x0, StabiliseTarget(problem), options.stabilise_retries,
+                    options.seed * 1000003ULL + static_cast<std::uint64_t>(index),
+                    options.inner.max_evaluations);
+      r.evaluations += st.evaluations;
+      say(fmt::format("  {} stabilise: worst abscissa {:.4g} -> {:.4g} ({} evaluations, {} runs)",
+                      label, st.abscissa_before, st.abscissa, st.evaluations, st.runs));
+      z.head(n) = st.x;
+      continue;  // the next round starts from the stabilised point
+    }
     if (agree) {
       r.grids_agree = true;
       break;
@@ -312,11 +326,23 @@ TunerResult Tune(const TuningProblem& problem, const TunerOptions& options) {
   TunerResult result;
   result.starts.resize(starts.size());
   std::mutex progress_mutex;
-  ParallelFor(static_cast<int>(starts.size()), options.threads, [&](int s) {
-    result.starts[static_cast<std::size_t>(s)] = RunStart(
-        problem, s, fmt::format("start {}", s), starts[static_cast<std::size_t>(s)], options,
-        progress_mutex);
-  });
+  const auto run_starts = [&](bool stabilise) {
+    ParallelFor(static_cast<int>(starts.size()), options.threads, [&](int s) {
+      result.starts[static_cast<std::size_t>(s)] = RunStart(
+          problem, s, fmt::format("start {}", s), starts[static_cast<std::size_t>(s)], options,
+          progress_mutex, stabilise);
+    });
+  };
+  run_starts(options.stabilise == TunerOptions::Stabilise::kEveryUnstableStart);
+  const bool none_stable = std::none_of(result.starts.begin(), result.starts.end(),
+                                        [](const StartResult& s) { return s.certified.stable; });
+  if (none_stable && options.stabilise == TunerOptions::Stabilise::kIfNoStartIsStable) {
+    if (options.progress) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      options.progress("  no start is stable: every start again, with the stabilisation phase");
+    }
+    run_starts(true);
+  }
   int best = 0;
   for (int s = 1; s < static_cast<int>(starts.size()); ++s) {
     if (Better(result.starts[static_cast<std::size_t>(s)].certified,

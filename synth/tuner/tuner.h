@@ -11,6 +11,9 @@
 //      3. where certified and grid values differ by more than `grid_tolerance` (relative),
 //         or a hard goal is met on the grid but not exactly, add the certified peak frequency
 //         to that goal's grid; if none differs, stop.
+//    (when the first round ends unstable at some model and no start is stable: the
+//    stabilisation phase of stabilise.h, then the rounds go on from its point; the
+//    option `stabilise`)
 //  the start's result is its best round (certified values compared as between starts: a
 //  refined grid can lead the next round to a worse certified point, and a step can put a
 //  peak between grid points). With guard_rounds, the start point itself competes as round
@@ -75,6 +78,16 @@ struct TunerOptions {
   // so that iterates cannot exploit gaps of the grid when refinement alone keeps chasing new
   // peaks (costs one H-infinity norm per goal and evaluation).
   int exact_peak_from_round = -1;
+  // The stabilisation phase (stabilise.h): a start whose first round ends unstable at some
+  // model minimises the worst spectral abscissa from the better of the start point and that
+  // round's result (up to stabilise_retries perturbed reruns), and continues the rounds from
+  // there. kIfNoStartIsStable (the default): only when no start is stable after the starts
+  // have run (then every start runs again with the phase), so a problem that some start
+  // solves is tuned exactly as without it; kEveryUnstableStart: in every start (more starts
+  // reach a stable point, at their cost; docs/designs.md has what it gives on the hexacopter).
+  enum class Stabilise { kOff, kIfNoStartIsStable, kEveryUnstableStart };
+  Stabilise stabilise = Stabilise::kIfNoStartIsStable;
+  int stabilise_retries = 4;
   // Progress lines ("Display = 'iter'"); called from one thread at a time, never when null.
   std::function<void(const std::string&)> progress;
 };
