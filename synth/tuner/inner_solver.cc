@@ -30,8 +30,20 @@ class Tracker {
       has_jacobian_ = with_jacobian;
       ++evaluations_;
       Consider(z, last_);
+      history_.push_back(best_violation_ <= 1e-12 ? best_soft_
+                                                  : std::numeric_limits<double>::infinity());
     }
     return last_;
+  }
+
+  // InnerOptions' stopping rule on relative progress: the best feasible worst soft value now
+  // against the one `window` evaluations ago.
+  bool Stalled(int window, double progress) const {
+    if (window <= 0 || static_cast<int>(history_.size()) <= window) return false;
+    const double now = history_.back();
+    const double then = history_[history_.size() - 1 - static_cast<std::size_t>(window)];
+    if (!std::isfinite(now) || !std::isfinite(then)) return false;
+    return then - now <= progress * std::abs(then);
   }
 
   InnerResult Best(std::string status) const {
@@ -68,6 +80,7 @@ class Tracker {
   EpigraphEvaluation last_;
   bool has_ = false, has_jacobian_ = false;
   int evaluations_ = 0;
+  std::vector<double> history_;  // best feasible worst soft value after each evaluation
   bool has_best_ = false;
   Eigen::VectorXd best_z_;
   double best_soft_ = 0.0, best_hard_ = 0.0, best_violation_ = 0.0;
@@ -75,6 +88,9 @@ class Tracker {
 
 struct NloptData {
   Tracker* tracker;
+  nlopt::opt* opt;
+  int stall_window;
+  double stall_progress;
 };
 
 double NloptObjective(unsigned nz, const double* z, double* grad, void* data) {
@@ -92,6 +108,7 @@ void NloptConstraints(unsigned m, double* result, unsigned nz, const double* z, 
   const Eigen::VectorXd zz = Eigen::Map<const Eigen::VectorXd>(z, nz);
   const EpigraphEvaluation& e = d->tracker->At(zz, grad != nullptr);
   for (unsigned i = 0; i < m; ++i) result[i] = e.c[i];
+  if (d->tracker->Stalled(d->stall_window, d->stall_progress)) d->opt->force_stop();
   if (grad != nullptr) {
     // NLopt wants grad[i * n + j] = d c_i / d z_j (row-major).
     for (unsigned i = 0; i < m; ++i) {
@@ -106,8 +123,8 @@ InnerResult SolveSlsqp(const Epigraph& problem, const Eigen::VectorXd& z0,
   const int n = problem.num_params();
   const int m = problem.num_constraints();
   Tracker tracker(problem);
-  NloptData data{&tracker};
   nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n + 1));
+  NloptData data{&tracker, &opt, options.stall_window, options.stall_progress};
   std::vector<double> lb(n + 1), ub(n + 1);
   for (int i = 0; i < n; ++i) {
     lb[i] = lower[i];
@@ -135,7 +152,8 @@ InnerResult SolveSlsqp(const Epigraph& problem, const Eigen::VectorXd& z0,
   } catch (const nlopt::roundoff_limited&) {
     status = "nlopt roundoff limited";
   } catch (const nlopt::forced_stop&) {
-    status = "nlopt forced stop";
+    status = tracker.Stalled(options.stall_window, options.stall_progress) ? "stalled"
+                                                                            : "nlopt forced stop";
   } catch (const std::runtime_error& ex) {
     status = std::string("nlopt failure: ") + ex.what();
   }

@@ -26,6 +26,12 @@ struct InnerOptions {
   Solver solver = Solver::kSlsqp;
   int max_evaluations = 400;
   double relative_tolerance = 1e-7;  // on x (SLSQP xtol_rel) / Ipopt's tol
+  // SLSQP only, a stopping rule on relative progress (0: off, the default): stop when the
+  // best point by the merit order (below) is feasible now and stall_window evaluations ago and
+  // its worst soft value fell by at most stall_progress (relative) over those evaluations.
+  // The best point so far is returned, as at the evaluation limit.
+  int stall_window = 0;
+  double stall_progress = 0.0;
 };
 
 struct InnerResult {

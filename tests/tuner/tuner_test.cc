@@ -180,6 +180,34 @@ TEST(Tuner, SameBytesForAnyThreadCountAndRun) {
   EXPECT_EQ(a.certified.worst_soft, b.certified.worst_soft);
 }
 
+// The SLSQP stopping rule on relative progress (inner_solver.h): it can only stop earlier
+// than the run without it, returns the best point seen (never above the start's value), and
+// with stall_window = 0 it is off (the same bytes as the default options).
+TEST(InnerSolver, StallRuleStopsNoLaterAndNeverAboveTheStart) {
+  const TuningProblem p = CompetingGoals(0.04);
+  const Epigraph e(p);
+  Eigen::VectorXd z0(2);
+  z0 << 0.5, 0.0;
+  const double start = e.Evaluate(z0, false).worst_soft;
+  InnerOptions plain;
+  plain.relative_tolerance = 1e-14;  // runs on its tolerance as long as it can
+  InnerOptions off = plain;
+  off.stall_window = 0;
+  off.stall_progress = 0.5;
+  InnerOptions stall = plain;
+  stall.stall_window = 3;
+  stall.stall_progress = 0.5;  // stops unless 3 evaluations halve the value
+  const InnerResult a = SolveInner(e, z0, p.lower, p.upper, plain);
+  const InnerResult o = SolveInner(e, z0, p.lower, p.upper, off);
+  const InnerResult b = SolveInner(e, z0, p.lower, p.upper, stall);
+  EXPECT_EQ(a.evaluations, o.evaluations);
+  ASSERT_EQ(a.z.size(), o.z.size());
+  EXPECT_EQ(std::memcmp(a.z.data(), o.z.data(), sizeof(double) * a.z.size()), 0);
+  EXPECT_LE(b.evaluations, a.evaluations);
+  EXPECT_LE(b.worst_soft, start);
+  EXPECT_LE(a.worst_soft, b.worst_soft);
+}
+
 TEST(Tuner, IpoptReachesTheSameOptimum) {
   TunerOptions o;
   o.random_starts = 1;
