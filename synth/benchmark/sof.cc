@@ -266,7 +266,27 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
   std::vector<tuner::TunerResult> results(starts.size());
   std::vector<int> extra_evaluations(starts.size(), 0);
   std::mutex progress_mutex;
-  auto run = [&](std::size_t s) {
+  // Per-start state carried from cycle 0 to the later cycles.
+  struct StartState {
+    Eigen::VectorXd x;           // the phase-1 point
+    tuner::TuningProblem p;      // its own copy (the cycles add frequencies to the grid)
+    double floor_value = std::numeric_limits<double>::infinity();
+    bool go_on = false;          // another cycle is due
+  };
+  std::vector<StartState> state(starts.size());
+  tuner::TunerOptions to;
+  to.random_starts = 0;
+  to.seed = options.seed;
+  to.threads = 1;
+  to.inner = options.inner;
+  to.max_refinements = options.max_refinements;
+  to.guard_rounds = true;
+  to.pointwise_epigraph = options.pointwise_epigraph;
+  to.exact_peak_from_round = options.exact_peak_from_round;
+  const double bound = options.gain_bound, decay = options.min_decay;
+
+  // Phase 1 of start s; leaves the phase-1 point in state[s].x.
+  auto stabilise = [&](std::size_t s) {
     Eigen::VectorXd x = starts[s];
     const double a0 = goals::ClosedLoopSpectralAbscissa(gp, Unvec(x, nu, ny), false).value;
     if (a0 > target) {
@@ -297,25 +317,26 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
                                      target));
       }
     }
-    tuner::TuningProblem p = problem;
-    p.initial = x;
-    tuner::TunerOptions to;
-    to.random_starts = 0;
-    to.seed = options.seed;
-    to.threads = 1;
-    to.inner = options.inner;
-    to.max_refinements = options.max_refinements;
-    to.guard_rounds = true;
-    to.pointwise_epigraph = options.pointwise_epigraph;
-    to.exact_peak_from_round = options.exact_peak_from_round;
+    state[s].x = x;
+    state[s].p = problem;
+    state[s].p.initial = x;
+  };
+
+  // One cycle of start s: phase 2 (cycle 0 from the phase-1 point, later cycles from the
+  // polished point with its peak frequency on the grid), then phase 3. Sets state[s].go_on.
+  auto cycle_step = [&](std::size_t s, int cycle) {
+    StartState& st = state[s];
+    tuner::TuningProblem& p = st.p;
+    const Eigen::VectorXd& x = st.x;
+    st.go_on = false;
+    tuner::TunerOptions ts = to;
     if (options.progress) {
-      to.progress = [&, s](const std::string& line) {
+      ts.progress = [&, s](const std::string& line) {
         std::lock_guard<std::mutex> lock(progress_mutex);
         options.progress(fmt::format("{} start {}:{}", original.name, s, line));
       };
     }
     const goals::Goal& goal = p.points[0].goals[0];
-    const double bound = options.gain_bound, decay = options.min_decay;
     // Phase 3's objective: the exact norm, +inf outside the stable set or the bounds.
     auto norm = [&](const Eigen::VectorXd& y) {
       ValueAt v{std::numeric_limits<double>::infinity(), Eigen::VectorXd::Zero(y.size())};
@@ -328,63 +349,92 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
       v.gradient = Vec(g.dK);
       return v;
     };
-    double floor_value = std::numeric_limits<double>::infinity();
-    for (int cycle = 0; cycle <= options.polish_cycles; ++cycle) {
-      const auto t_tune = std::chrono::steady_clock::now();
-      if (cycle == 0) {
-        results[s] = tuner::Tune(p, to);
-      } else {
-        // Back to the tuner from the polished point, its peak frequency added to the grid:
-        // where BFGS stops at a kink of several equal peaks, SQP on the pointwise max sees
-        // every piece.
-        const goals::GoalValue peak = goal.Certified(Unvec(results[s].x, nu, ny));
-        p.points[0].goals[0].AddFrequency(peak.frequency);
-        p.initial = results[s].x;
-        const tuner::TunerResult again = tuner::Tune(p, to);
-        for (const auto& sr : again.starts) extra_evaluations[s] += sr.evaluations;
-        if (Better(again, results[s])) results[s] = again;
-      }
-      const auto t_polish = std::chrono::steady_clock::now();
-      if (options.polish_iterations <= 0) break;
-      // The polish starts from the tuner's point when it is stable, else from the phase-1
-      // point (the tuner can end unstable where the grid hides a peak of a pole near the axis).
-      const bool tuner_stable = results[s].certified.stable;
-      const Eigen::VectorXd from = tuner_stable ? results[s].x : x;
-      if (!tuner_stable && !std::isfinite(norm(from).value)) break;
-      const double before = tuner_stable ? results[s].certified.worst_soft
-                                         : std::numeric_limits<double>::infinity();
-      // Target: polish_floor times the start's first finite norm. A norm still falling
-      // geometrically there tends to an infimum of 0 that no gain attains (a cheap-control
-      // limit); further digits cost evaluations without changing the design.
-      if (!std::isfinite(floor_value)) floor_value = options.polish_floor * norm(from).value;
-      const BfgsResult b = Bfgs(norm, from, floor_value,
-                                options.polish_iterations, options.polish_tolerance,
-                                options.polish_stall, std::max(1.0, from.cwiseAbs().maxCoeff()),
-                                options.polish_restarts);
-      const tuner::CertifiedValues c = tuner::Certify(p, b.x);
-      const bool better = c.stable && c.worst_soft < before;
-      if (better) {
-        results[s].x = b.x;
-        results[s].certified = c;
-      }
-      extra_evaluations[s] += b.evaluations;
-      if (options.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        options.progress(fmt::format(
-            "{} start {}:  polish {}: Soft = {:.6g} -> {:.6g}{}, evaluations = {}, iterations = {} "
-            "({}); seconds: tuner {:.2f}, polish {:.2f}",
-            original.name, s, cycle, before, c.worst_soft, better ? "" : " (kept)", b.evaluations,
-            b.iterations, b.reason, std::chrono::duration<double>(t_polish - t_tune).count(),
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t_polish).count()));
-      }
-      // Cycle again only while the polish lowered the tuner's value by more than
-      // polish_cycle_gain (relative): otherwise the tuner's point is where BFGS stops too.
-      if (!(c.stable && c.worst_soft < before * (1.0 - options.polish_cycle_gain))) break;
-      if (results[s].certified.worst_soft <= floor_value) break;
+    const auto t_tune = std::chrono::steady_clock::now();
+    if (cycle == 0) {
+      results[s] = tuner::Tune(p, ts);
+    } else {
+      // Back to the tuner from the polished point, its peak frequency added to the grid:
+      // where BFGS stops at a kink of several equal peaks, SQP on the pointwise max sees
+      // every piece.
+      const goals::GoalValue peak = goal.Certified(Unvec(results[s].x, nu, ny));
+      p.points[0].goals[0].AddFrequency(peak.frequency);
+      p.initial = results[s].x;
+      const tuner::TunerResult again = tuner::Tune(p, ts);
+      for (const auto& sr : again.starts) extra_evaluations[s] += sr.evaluations;
+      if (Better(again, results[s])) results[s] = again;
     }
+    const auto t_polish = std::chrono::steady_clock::now();
+    if (options.polish_iterations <= 0) return;
+    // The polish starts from the tuner's point when it is stable, else from the phase-1
+    // point (the tuner can end unstable where the grid hides a peak of a pole near the axis).
+    const bool tuner_stable = results[s].certified.stable;
+    const Eigen::VectorXd from = tuner_stable ? results[s].x : x;
+    if (!tuner_stable && !std::isfinite(norm(from).value)) return;
+    const double before = tuner_stable ? results[s].certified.worst_soft
+                                       : std::numeric_limits<double>::infinity();
+    // Target: polish_floor times the start's first finite norm. A norm still falling
+    // geometrically there tends to an infimum of 0 that no gain attains (a cheap-control
+    // limit); further digits cost evaluations without changing the design.
+    if (!std::isfinite(st.floor_value)) st.floor_value = options.polish_floor * norm(from).value;
+    const BfgsResult b = Bfgs(norm, from, st.floor_value,
+                              options.polish_iterations, options.polish_tolerance,
+                              options.polish_stall, std::max(1.0, from.cwiseAbs().maxCoeff()),
+                              options.polish_restarts);
+    const tuner::CertifiedValues c = tuner::Certify(p, b.x);
+    const bool better = c.stable && c.worst_soft < before;
+    if (better) {
+      results[s].x = b.x;
+      results[s].certified = c;
+    }
+    extra_evaluations[s] += b.evaluations;
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      options.progress(fmt::format(
+          "{} start {}:  polish {}: Soft = {:.6g} -> {:.6g}{}, evaluations = {}, iterations = {} "
+          "({}); seconds: tuner {:.2f}, polish {:.2f}",
+          original.name, s, cycle, before, c.worst_soft, better ? "" : " (kept)", b.evaluations,
+          b.iterations, b.reason, std::chrono::duration<double>(t_polish - t_tune).count(),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t_polish).count()));
+    }
+    // Cycle again only while the polish lowered the tuner's value by more than
+    // polish_cycle_gain (relative): otherwise the tuner's point is where BFGS stops too.
+    if (!(c.stable && c.worst_soft < before * (1.0 - options.polish_cycle_gain))) return;
+    if (results[s].certified.worst_soft <= st.floor_value) return;
+    st.go_on = true;
   };
-  tuner::ParallelFor(static_cast<int>(starts.size()), options.threads,
-                     [&](int s) { run(static_cast<std::size_t>(s)); });
+
+  const int count = static_cast<int>(starts.size());
+  tuner::ParallelFor(count, options.threads, [&](int s) {
+    stabilise(static_cast<std::size_t>(s));
+    cycle_step(static_cast<std::size_t>(s), 0);
+  });
+  // The prune: after cycle 0 every start has its first tuned and polished value; a start
+  // that is unstable or above prune_ratio times the best stable one does no further cycles
+  // (the decision reads all cycle-0 results, so it is the same for any thread count).
+  if (options.prune_ratio > 0.0) {
+    double best_value = std::numeric_limits<double>::infinity();
+    for (const auto& r : results) {
+      if (r.certified.stable) best_value = std::min(best_value, r.certified.worst_soft);
+    }
+    for (std::size_t s = 0; s < results.size(); ++s) {
+      if (!state[s].go_on || !std::isfinite(best_value)) continue;
+      if (!results[s].certified.stable ||
+          results[s].certified.worst_soft > options.prune_ratio * best_value) {
+        state[s].go_on = false;
+        if (options.progress) {
+          options.progress(fmt::format("{} start {}:  pruned: Soft = {:.6g} > {} x best {:.6g}",
+                                       original.name, s, results[s].certified.worst_soft,
+                                       options.prune_ratio, best_value));
+        }
+      }
+    }
+  }
+  tuner::ParallelFor(count, options.threads, [&](int s) {
+    const std::size_t i = static_cast<std::size_t>(s);
+    for (int cycle = 1; cycle <= options.polish_cycles && state[i].go_on; ++cycle) {
+      cycle_step(i, cycle);
+    }
+  });
 
   std::size_t best = 0;
   for (std::size_t s = 1; s < results.size(); ++s) {

@@ -37,6 +37,10 @@
 //           polish_cycle_gain, up to polish_cycles more cycles of phase 2 (from the polished
 //           point, its peak frequency added to the grid) and phase 3: BFGS stops at a kink
 //           where several peaks are equal, which the pointwise epigraph resolves.
+//   prune:   cycle 0 (phases 1 to 3 above) runs for every start first; a start that is then
+//           unstable or above prune_ratio times the best stable start's norm does no further
+//           cycles (a multistart that abandons dominated starts; the decision reads every
+//           start's cycle-0 value, so it does not depend on the thread count).
 //   result:  the best start by (stable, smallest certified norm, lowest index).
 // Starts run on `threads` threads; every start is computed independently and the choice is
 // ordered, so the result (the bytes of K) is the same for any thread count.
@@ -91,6 +95,10 @@ struct SofOptions {
   // (relative).
   int polish_cycles = 2;
   double polish_cycle_gain = 1e-3;
+  // Dominated starts: after every start's cycle 0 (phases 1 to 3), a start that is unstable
+  // or whose certified norm is above prune_ratio times the best stable start's does no further
+  // cycles (0: off).
+  double prune_ratio = 2.0;
   // Progress lines, called from one thread at a time, never when null.
   std::function<void(const std::string&)> progress;
 };

@@ -69,6 +69,32 @@ TEST(SolveSof, SameBytesAcrossRunsAndThreadCounts) {
   EXPECT_EQ(a.best_start, c.best_start);
 }
 
+// The prune (sof.h): after cycle 0 every start has its value, and only starts within
+// prune_ratio of the best continue. The best start of cycle 0 is never pruned and later cycles
+// only accept improvements, so the result is never above the cycle-0-only result (no later
+// cycles at all); and the prune reads every start's cycle-0 value, so the bytes of K do not
+// depend on the thread count.
+TEST(SolveSof, PruneNeverAboveTheCycleZeroBestAndSameBytesAcrossThreadCounts) {
+  for (const char* name : {"HE1", "AC2"}) {
+    const LftPlant plant = Plant(name);
+    SofOptions cycle0;
+    cycle0.threads = 1;
+    cycle0.polish_cycles = 0;
+    SofOptions pruned;
+    pruned.prune_ratio = 1.0;  // every start but the cycle-0 best stops after cycle 0
+    pruned.threads = 1;
+    SofOptions pruned2 = pruned;
+    pruned2.threads = 2;
+    const SofResult r0 = SolveSof(plant, cycle0);
+    const SofResult a = SolveSof(plant, pruned);
+    const SofResult b = SolveSof(plant, pruned2);
+    ASSERT_TRUE(r0.stable && a.stable) << name;
+    EXPECT_LE(a.tuner_norm, r0.tuner_norm) << name;
+    EXPECT_TRUE(SameBytes(a.K, b.K)) << name;
+    EXPECT_EQ(a.best_start, b.best_start) << name;
+  }
+}
+
 // Known optimum. dx = a x + w + u, z = [x; r u], y = x, u = k y (a < 0):
 //   T(s) = [1; r k] / (s - a - k),  stable for k < -a, a first-order low-pass, so
 //   ||T||_inf = |T(0)| = sqrt(1 + r^2 k^2) / (-a - k) =: g(k).
