@@ -77,8 +77,10 @@ struct SofOptions {
   double stabilise_margin = 1e-3;  // phase 1 stops at alpha <= -margin * max(1, max|eig(A)|)
   int stabilise_retries = 4;    // phase 1 from perturbed points while above the target
   int grid_points = 40;         // log-spaced points per decade range (plus DC and |poles|)
-  // Inner solver: SLSQP, x tolerance 1e-8 (1e-7, the tuner default, stops AC1 at 2.5e-8).
-  tuner::InnerOptions inner{tuner::Solver::kSlsqp, 400, 1e-8};
+  // Inner solver: SLSQP, x tolerance 1e-8 (1e-7, the tuner default, stops AC1 at 2.5e-8),
+  // stopped when 50 evaluations lower the best value by at most 0.1 % (inner_solver.h): a
+  // round that crawls at the evaluation limit hands over to the next round or the polish.
+  tuner::InnerOptions inner{tuner::Solver::kSlsqp, 400, 1e-8, 50, 1e-3};
   bool pointwise_epigraph = true;  // one constraint per grid frequency (tuner.h)
   int exact_peak_from_round = 2;  // then the exact norm as a row too (tuner.h)
   int max_refinements = 4;
