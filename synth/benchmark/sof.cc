@@ -246,7 +246,7 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
   problem.points.push_back(std::move(point));
 
   // Starts, drawn in order from one generator (the same for any thread count).
-  std::vector<Eigen::VectorXd> starts{Eigen::VectorXd::Zero(n)};
+  std::vector<Eigen::VectorXd> starts{Eigen::VectorXd::Zero(n)};  // restarts are appended
   std::mt19937_64 rng(options.seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   for (int s = 0; s < options.random_starts; ++s) {
@@ -435,6 +435,45 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
       cycle_step(i, cycle);
     }
   });
+
+  // Restarts from perturbed copies of the best start's point: x + restart_scale |x|_inf
+  // N(0, I), restart r drawn from a generator seeded with (seed, r), each then run as a start
+  // (phase 1 if it lost stability, cycles of phases 2 and 3). Independent of each other, so
+  // they run in parallel and the result does not depend on the thread count.
+  if (options.restarts > 0) {
+    std::size_t best_so_far = 0;
+    for (std::size_t s = 1; s < results.size(); ++s) {
+      if (Better(results[s], results[best_so_far])) best_so_far = s;
+    }
+    if (results[best_so_far].certified.stable) {
+      const Eigen::VectorXd centre = results[best_so_far].x;
+      const double sigma = options.restart_scale * std::max(centre.cwiseAbs().maxCoeff(), 1e-12);
+      const std::size_t first = starts.size();
+      for (int r = 0; r < options.restarts; ++r) {
+        std::seed_seq seq{static_cast<std::uint64_t>(options.seed), static_cast<std::uint64_t>(2),
+                          static_cast<std::uint64_t>(r)};
+        std::mt19937_64 restart_rng(seq);
+        std::normal_distribution<double> restart_normal(0.0, 1.0);
+        Eigen::VectorXd y = centre;
+        for (int i = 0; i < n; ++i) {
+          y[i] = std::clamp(y[i] + sigma * restart_normal(restart_rng), -options.gain_bound,
+                            options.gain_bound);
+        }
+        starts.push_back(std::move(y));
+      }
+      results.resize(starts.size());
+      extra_evaluations.resize(starts.size(), 0);
+      state.resize(starts.size());
+      tuner::ParallelFor(options.restarts, options.threads, [&](int r) {
+        const std::size_t i = first + static_cast<std::size_t>(r);
+        stabilise(i);
+        for (int cycle = 0; cycle <= options.polish_cycles; ++cycle) {
+          cycle_step(i, cycle);
+          if (!state[i].go_on) break;
+        }
+      });
+    }
+  }
 
   std::size_t best = 0;
   for (std::size_t s = 1; s < results.size(); ++s) {

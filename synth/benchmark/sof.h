@@ -41,7 +41,13 @@
 //           unstable or above prune_ratio times the best stable start's norm does no further
 //           cycles (a multistart that abandons dominated starts; the decision reads every
 //           start's cycle-0 value, so it does not depend on the thread count).
-//   result:  the best start by (stable, smallest certified norm, lowest index).
+//   restarts: then `restarts` more starts from the best point so far perturbed by
+//           restart_scale |K|_inf N(0, I) (a generator seeded with (seed, restart)): a
+//           basin-hopping step (D. J. Wales and J. P. K. Doye, "Global optimization by
+//           basin-hopping", J. Phys. Chem. A 101, 1997) for plants whose starts end in
+//           different local minima; each runs phases 1 to 3 with their cycles as a start.
+//   result:  the best start by (stable, smallest certified norm, lowest index), restarts
+//           included (they follow the starts in the index order).
 // Starts run on `threads` threads; every start is computed independently and the choice is
 // ordered, so the result (the bytes of K) is the same for any thread count.
 //
@@ -101,6 +107,10 @@ struct SofOptions {
   // or whose certified norm is above prune_ratio times the best stable start's does no further
   // cycles (0: off).
   double prune_ratio = 2.0;
+  // Restarts from the best start's point perturbed by restart_scale |K|_inf N(0, I) (seeded
+  // with (seed, restart)), each run as one more start (0: none).
+  int restarts = 2;
+  double restart_scale = 0.1;
   // Progress lines, called from one thread at a time, never when null.
   std::function<void(const std::string&)> progress;
 };

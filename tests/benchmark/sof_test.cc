@@ -80,14 +80,38 @@ TEST(SolveSof, PruneNeverAboveTheCycleZeroBestAndSameBytesAcrossThreadCounts) {
     SofOptions cycle0;
     cycle0.threads = 1;
     cycle0.polish_cycles = 0;
+    cycle0.restarts = 0;  // restarts start from the best point, which differs between the two
     SofOptions pruned;
     pruned.prune_ratio = 1.0;  // every start but the cycle-0 best stops after cycle 0
     pruned.threads = 1;
+    pruned.restarts = 0;
     SofOptions pruned2 = pruned;
     pruned2.threads = 2;
     const SofResult r0 = SolveSof(plant, cycle0);
     const SofResult a = SolveSof(plant, pruned);
     const SofResult b = SolveSof(plant, pruned2);
+    ASSERT_TRUE(r0.stable && a.stable) << name;
+    EXPECT_LE(a.tuner_norm, r0.tuner_norm) << name;
+    EXPECT_TRUE(SameBytes(a.K, b.K)) << name;
+    EXPECT_EQ(a.best_start, b.best_start) << name;
+  }
+}
+
+// Restarts (sof.h) only add candidates after the starts, and ties keep the lower index: the
+// result is never above the one without them, and the same bytes for any thread count.
+TEST(SolveSof, RestartsNeverWorseAndSameBytesAcrossThreadCounts) {
+  for (const char* name : {"HE1", "REA1"}) {
+    const LftPlant plant = Plant(name);
+    SofOptions none;
+    none.threads = 1;
+    none.restarts = 0;
+    SofOptions with = none;
+    with.restarts = 3;
+    SofOptions with2 = with;
+    with2.threads = 2;
+    const SofResult r0 = SolveSof(plant, none);
+    const SofResult a = SolveSof(plant, with);
+    const SofResult b = SolveSof(plant, with2);
     ASSERT_TRUE(r0.stable && a.stable) << name;
     EXPECT_LE(a.tuner_norm, r0.tuner_norm) << name;
     EXPECT_TRUE(SameBytes(a.K, b.K)) << name;
