@@ -445,7 +445,18 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
     for (std::size_t s = 1; s < results.size(); ++s) {
       if (Better(results[s], results[best_so_far])) best_so_far = s;
     }
-    if (results[best_so_far].certified.stable) {
+    // Only where the best value was found by one start alone: where two or more starts end
+    // within restart_agreement of it, that basin is already the one that several random
+    // starts find, and the restarts would cost as many starts again.
+    int agreeing = 0;
+    for (const auto& r : results) {
+      if (r.certified.stable &&
+          r.certified.worst_soft <= results[best_so_far].certified.worst_soft *
+                                        (1.0 + options.restart_agreement)) {
+        ++agreeing;
+      }
+    }
+    if (results[best_so_far].certified.stable && agreeing < 2) {
       const Eigen::VectorXd centre = results[best_so_far].x;
       const double sigma = options.restart_scale * std::max(centre.cwiseAbs().maxCoeff(), 1e-12);
       const std::size_t first = starts.size();

@@ -46,6 +46,8 @@
 //           basin-hopping step (D. J. Wales and J. P. K. Doye, "Global optimization by
 //           basin-hopping", J. Phys. Chem. A 101, 1997) for plants whose starts end in
 //           different local minima; each runs phases 1 to 3 with their cycles as a start.
+//           Skipped when two or more stable starts end within restart_agreement of the best
+//           (that minimum is the one that several random starts find already).
 //   result:  the best start by (stable, smallest certified norm, lowest index), restarts
 //           included (they follow the starts in the index order).
 // Starts run on `threads` threads; every start is computed independently and the choice is
@@ -109,8 +111,11 @@ struct SofOptions {
   double prune_ratio = 2.0;
   // Restarts from the best start's point perturbed by restart_scale |K|_inf N(0, I) (seeded
   // with (seed, restart)), each run as one more start (0: none).
+  // Only when fewer than two stable starts end within restart_agreement (relative) of the
+  // best one.
   int restarts = 2;
   double restart_scale = 0.1;
+  double restart_agreement = 1e-3;
   // Progress lines, called from one thread at a time, never when null.
   std::function<void(const std::string&)> progress;
 };

@@ -98,7 +98,8 @@ TEST(SolveSof, PruneNeverAboveTheCycleZeroBestAndSameBytesAcrossThreadCounts) {
 }
 
 // Restarts (sof.h) only add candidates after the starts, and ties keep the lower index: the
-// result is never above the one without them, and the same bytes for any thread count.
+// result is never above the one without them, and the same bytes for any thread count; where
+// the starts agree they are skipped.
 TEST(SolveSof, RestartsNeverWorseAndSameBytesAcrossThreadCounts) {
   for (const char* name : {"HE1", "REA1"}) {
     const LftPlant plant = Plant(name);
@@ -107,6 +108,7 @@ TEST(SolveSof, RestartsNeverWorseAndSameBytesAcrossThreadCounts) {
     none.restarts = 0;
     SofOptions with = none;
     with.restarts = 3;
+    with.restart_agreement = 0.0;  // restarts unless two starts end at exactly the best value
     SofOptions with2 = with;
     with2.threads = 2;
     const SofResult r0 = SolveSof(plant, none);
@@ -116,6 +118,11 @@ TEST(SolveSof, RestartsNeverWorseAndSameBytesAcrossThreadCounts) {
     EXPECT_LE(a.tuner_norm, r0.tuner_norm) << name;
     EXPECT_TRUE(SameBytes(a.K, b.K)) << name;
     EXPECT_EQ(a.best_start, b.best_start) << name;
+    // With every stable start counted as agreeing, the restarts are skipped: the run without
+    // restarts, byte for byte.
+    SofOptions agree = with;
+    agree.restart_agreement = 1e300;
+    EXPECT_TRUE(SameBytes(SolveSof(plant, agree).K, r0.K)) << name;
   }
 }
 
