@@ -128,7 +128,7 @@ struct SofResult {
   double tuner_norm = 0.0;      // the tuner's certified worst soft value
   bool stable = false;
   double seconds = 0.0;         // wall time of SolveSof
-  int best_start = 0;
+  int best_start = 0;           // 0..random_starts: a start; above: a restart (sof.h)
   int evaluations = 0;          // epigraph evaluations over all starts
 };
 
