@@ -15,6 +15,7 @@
 #include "synth/lti/frequency_response.h"
 #include "synth/lti/hinf_norm.h"
 #include "synth/lti/poles.h"
+#include "synth/tuner/nonsmooth_bfgs.h"
 #include "synth/tuner/parallel_for.h"
 #include "synth/tuner/tuner.h"
 
@@ -29,12 +30,10 @@ Eigen::VectorXd Vec(const Eigen::MatrixXd& K) {
   return Eigen::Map<const Eigen::VectorXd>(K.data(), K.size());
 }
 
-// A value and its gradient (the gradient of the active smooth piece where f is nonsmooth).
-struct ValueAt {
-  double value;
-  Eigen::VectorXd gradient;
-};
-using Objective = std::function<ValueAt(const Eigen::VectorXd&)>;
+using tuner::Bfgs;
+using tuner::BfgsResult;
+using tuner::Objective;
+using tuner::ValueAt;
 
 ValueAt Abscissa(const goals::GoalPlant& plant, const Eigen::VectorXd& x, int nu, int ny) {
   const goals::SpectralAbscissaValue a =
@@ -42,109 +41,6 @@ ValueAt Abscissa(const goals::GoalPlant& plant, const Eigen::VectorXd& x, int nu
   ValueAt r{a.value, Vec(a.dK)};
   if (r.gradient.size() != x.size()) r.gradient = Eigen::VectorXd::Zero(x.size());
   return r;
-}
-
-struct BfgsResult {
-  Eigen::VectorXd x;  // the best point seen
-  double value = 0.0;
-  int evaluations = 0;
-  int iterations = 0;
-  const char* reason = "max iterations";
-};
-
-// BFGS with a weak-Wolfe bracketing line search on a nonsmooth, locally Lipschitz f (Lewis and
-// Overton 2013, the method of HIFOO; f may be +inf, e.g. an H-infinity norm at an unstable
-// point: the step is then bisected). Iteration: d = -H g; find t with
-//   f(x + t d) <= f(x) + c1 t g'd   and   g(x + t d)'d >= c2 g'd    (c1 = 1e-4, c2 = 0.5)
-// by doubling/bisection (at most 40 trials); then the BFGS update of the inverse Hessian H
-// with s = t d, y = g_new - g (skipped when s'y <= 0; H scaled by s'y / y'y at its first
-// update, as HIFOO).
-// The first trial step is shortened to length first_step: near the stability boundary the
-// gradient is huge, and 40 bisections of t = 1 along it may not get back to a decrease.
-// When `stall` consecutive steps each decrease f by at most rel_tol |f|, H is reset to the
-// identity (at most max_restarts times: BFGS on a nonsmooth f often crawls along a kink with
-// an ill-conditioned H, and a fresh gradient step escapes), and after that the run stops.
-// Also stops at f <= target, when no trial step decreases f, or after max_iterations; returns
-// the best point seen.
-BfgsResult Bfgs(const Objective& fun, Eigen::VectorXd x, double target, int max_iterations,
-                double rel_tol = 0.0, int stall = 0,
-                double first_step = std::numeric_limits<double>::infinity(),
-                int max_restarts = 0) {
-  const int n = static_cast<int>(x.size());
-  ValueAt f = fun(x);
-  BfgsResult out{x, f.value, 1};
-  Eigen::MatrixXd H = Eigen::MatrixXd::Identity(n, n);
-  constexpr double c1 = 1e-4, c2 = 0.5;
-  int stalled = 0, restarts = 0;
-  bool fresh = true;  // H is the identity: scale it at the next update
-  for (int it = 0; it < max_iterations && f.value > target; ++it) {
-    out.iterations = it + 1;
-    if (!std::isfinite(f.value) || !f.gradient.allFinite() || f.gradient.norm() == 0.0) {
-      out.reason = "no gradient";
-      break;
-    }
-    Eigen::VectorXd d = -H * f.gradient;
-    double slope = f.gradient.dot(d);
-    if (!(slope < 0.0)) {  // H lost positive definiteness numerically: restart
-      H.setIdentity();
-      d = -f.gradient;
-      slope = -f.gradient.squaredNorm();
-    }
-    double lo = 0.0, hi = std::numeric_limits<double>::infinity(), t = 1.0;
-    if (it == 0 && d.norm() > first_step) t = first_step / d.norm();
-    bool accepted = false;
-    Eigen::VectorXd xn;
-    ValueAt fn{};
-    for (int ls = 0; ls < 40; ++ls) {
-      xn = x + t * d;
-      fn = fun(xn);
-      ++out.evaluations;
-      if (!(fn.value <= f.value + c1 * t * slope)) {
-        hi = t;
-      } else if (fn.gradient.dot(d) < c2 * slope) {
-        lo = t;
-      } else {
-        accepted = true;
-        break;
-      }
-      t = std::isinf(hi) ? 2.0 * lo : 0.5 * (lo + hi);
-      if (std::isinf(hi) && t == 0.0) t = 1.0;
-    }
-    if (fn.value < out.value) {
-      out.value = fn.value;
-      out.x = xn;
-    }
-    if (!accepted && !(fn.value < f.value)) {  // no progress along d
-      out.reason = "line search failed";
-      break;
-    }
-    stalled = (f.value - fn.value <= rel_tol * std::abs(f.value)) ? stalled + 1 : 0;
-    bool restart = false;
-    if (stall > 0 && stalled >= stall) {
-      if (restarts >= max_restarts) {
-        out.reason = "stalled";
-        break;
-      }
-      ++restarts;  // restart from the identity (the iterate and the best point are kept)
-      stalled = 0;
-      restart = true;
-    }
-    const Eigen::VectorXd s = xn - x, y = fn.gradient - f.gradient;
-    const double sy = s.dot(y);
-    if (restart) {
-      H.setIdentity();
-      fresh = true;
-    } else if (sy > 0.0) {
-      if (fresh) H *= sy / y.squaredNorm();
-      fresh = false;
-      const double rho = 1.0 / sy;
-      const Eigen::MatrixXd V = Eigen::MatrixXd::Identity(n, n) - rho * s * y.transpose();
-      H = V * H * V.transpose() + rho * s * s.transpose();
-    }
-    x = xn;
-    f = fn;
-  }
-  return out;
 }
 
 // Phase 1: BFGS on the (nonsmooth) spectral abscissa (HIFOO's stabilisation phase), stopping
@@ -246,7 +142,7 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
   problem.points.push_back(std::move(point));
 
   // Starts, drawn in order from one generator (the same for any thread count).
-  std::vector<Eigen::VectorXd> starts{Eigen::VectorXd::Zero(n)};
+  std::vector<Eigen::VectorXd> starts{Eigen::VectorXd::Zero(n)};  // restarts are appended
   std::mt19937_64 rng(options.seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   for (int s = 0; s < options.random_starts; ++s) {
@@ -266,7 +162,28 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
   std::vector<tuner::TunerResult> results(starts.size());
   std::vector<int> extra_evaluations(starts.size(), 0);
   std::mutex progress_mutex;
-  auto run = [&](std::size_t s) {
+  // Per-start state carried from cycle 0 to the later cycles.
+  struct StartState {
+    Eigen::VectorXd x;           // the phase-1 point
+    tuner::TuningProblem p;      // its own copy (the cycles add frequencies to the grid)
+    double floor_value = std::numeric_limits<double>::infinity();
+    bool go_on = false;          // another cycle is due
+  };
+  std::vector<StartState> state(starts.size());
+  tuner::TunerOptions to;
+  to.random_starts = 0;
+  to.seed = options.seed;
+  to.threads = 1;
+  to.inner = options.inner;
+  to.max_refinements = options.max_refinements;
+  to.guard_rounds = true;
+  to.stabilise = tuner::TunerOptions::Stabilise::kOff;  // phase 1 stabilised the start
+  to.pointwise_epigraph = options.pointwise_epigraph;
+  to.exact_peak_from_round = options.exact_peak_from_round;
+  const double bound = options.gain_bound, decay = options.min_decay;
+
+  // Phase 1 of start s; leaves the phase-1 point in state[s].x.
+  auto stabilise = [&](std::size_t s) {
     Eigen::VectorXd x = starts[s];
     const double a0 = goals::ClosedLoopSpectralAbscissa(gp, Unvec(x, nu, ny), false).value;
     if (a0 > target) {
@@ -297,26 +214,26 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
                                      target));
       }
     }
-    tuner::TuningProblem p = problem;
-    p.initial = x;
-    tuner::TunerOptions to;
-    to.random_starts = 0;
-    to.seed = options.seed;
-    to.threads = 1;
-    to.inner = options.inner;
-    to.max_refinements = options.max_refinements;
-    to.guard_rounds = true;
-    to.stabilise = tuner::TunerOptions::Stabilise::kOff;  // phase 1 above stabilised the start; a round that leaves stability is discarded
-    to.pointwise_epigraph = options.pointwise_epigraph;
-    to.exact_peak_from_round = options.exact_peak_from_round;
+    state[s].x = x;
+    state[s].p = problem;
+    state[s].p.initial = x;
+  };
+
+  // One cycle of start s: phase 2 (cycle 0 from the phase-1 point, later cycles from the
+  // polished point with its peak frequency on the grid), then phase 3. Sets state[s].go_on.
+  auto cycle_step = [&](std::size_t s, int cycle) {
+    StartState& st = state[s];
+    tuner::TuningProblem& p = st.p;
+    const Eigen::VectorXd& x = st.x;
+    st.go_on = false;
+    tuner::TunerOptions ts = to;
     if (options.progress) {
-      to.progress = [&, s](const std::string& line) {
+      ts.progress = [&, s](const std::string& line) {
         std::lock_guard<std::mutex> lock(progress_mutex);
         options.progress(fmt::format("{} start {}:{}", original.name, s, line));
       };
     }
     const goals::Goal& goal = p.points[0].goals[0];
-    const double bound = options.gain_bound, decay = options.min_decay;
     // Phase 3's objective: the exact norm, +inf outside the stable set or the bounds.
     auto norm = [&](const Eigen::VectorXd& y) {
       ValueAt v{std::numeric_limits<double>::infinity(), Eigen::VectorXd::Zero(y.size())};
@@ -329,63 +246,142 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
       v.gradient = Vec(g.dK);
       return v;
     };
-    double floor_value = std::numeric_limits<double>::infinity();
-    for (int cycle = 0; cycle <= options.polish_cycles; ++cycle) {
-      const auto t_tune = std::chrono::steady_clock::now();
-      if (cycle == 0) {
-        results[s] = tuner::Tune(p, to);
-      } else {
-        // Back to the tuner from the polished point, its peak frequency added to the grid:
-        // where BFGS stops at a kink of several equal peaks, SQP on the pointwise max sees
-        // every piece.
-        const goals::GoalValue peak = goal.Certified(Unvec(results[s].x, nu, ny));
-        p.points[0].goals[0].AddFrequency(peak.frequency);
-        p.initial = results[s].x;
-        const tuner::TunerResult again = tuner::Tune(p, to);
-        for (const auto& sr : again.starts) extra_evaluations[s] += sr.evaluations;
-        if (Better(again, results[s])) results[s] = again;
-      }
-      const auto t_polish = std::chrono::steady_clock::now();
-      if (options.polish_iterations <= 0) break;
-      // The polish starts from the tuner's point when it is stable, else from the phase-1
-      // point (the tuner can end unstable where the grid hides a peak of a pole near the axis).
-      const bool tuner_stable = results[s].certified.stable;
-      const Eigen::VectorXd from = tuner_stable ? results[s].x : x;
-      if (!tuner_stable && !std::isfinite(norm(from).value)) break;
-      const double before = tuner_stable ? results[s].certified.worst_soft
-                                         : std::numeric_limits<double>::infinity();
-      // Target: polish_floor times the start's first finite norm. A norm still falling
-      // geometrically there tends to an infimum of 0 that no gain attains (a cheap-control
-      // limit); further digits cost evaluations without changing the design.
-      if (!std::isfinite(floor_value)) floor_value = options.polish_floor * norm(from).value;
-      const BfgsResult b = Bfgs(norm, from, floor_value,
-                                options.polish_iterations, options.polish_tolerance,
-                                options.polish_stall, std::max(1.0, from.cwiseAbs().maxCoeff()),
-                                options.polish_restarts);
-      const tuner::CertifiedValues c = tuner::Certify(p, b.x);
-      const bool better = c.stable && c.worst_soft < before;
-      if (better) {
-        results[s].x = b.x;
-        results[s].certified = c;
-      }
-      extra_evaluations[s] += b.evaluations;
-      if (options.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        options.progress(fmt::format(
-            "{} start {}:  polish {}: Soft = {:.6g} -> {:.6g}{}, evaluations = {}, iterations = {} "
-            "({}); seconds: tuner {:.2f}, polish {:.2f}",
-            original.name, s, cycle, before, c.worst_soft, better ? "" : " (kept)", b.evaluations,
-            b.iterations, b.reason, std::chrono::duration<double>(t_polish - t_tune).count(),
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t_polish).count()));
-      }
-      // Cycle again only while the polish lowered the tuner's value by more than
-      // polish_cycle_gain (relative): otherwise the tuner's point is where BFGS stops too.
-      if (!(c.stable && c.worst_soft < before * (1.0 - options.polish_cycle_gain))) break;
-      if (results[s].certified.worst_soft <= floor_value) break;
+    const auto t_tune = std::chrono::steady_clock::now();
+    if (cycle == 0) {
+      results[s] = tuner::Tune(p, ts);
+    } else {
+      // Back to the tuner from the polished point, its peak frequency added to the grid:
+      // where BFGS stops at a kink of several equal peaks, SQP on the pointwise max sees
+      // every piece.
+      const goals::GoalValue peak = goal.Certified(Unvec(results[s].x, nu, ny));
+      p.points[0].goals[0].AddFrequency(peak.frequency);
+      p.initial = results[s].x;
+      const tuner::TunerResult again = tuner::Tune(p, ts);
+      for (const auto& sr : again.starts) extra_evaluations[s] += sr.evaluations;
+      if (Better(again, results[s])) results[s] = again;
     }
+    const auto t_polish = std::chrono::steady_clock::now();
+    if (options.polish_iterations <= 0) return;
+    // The polish starts from the tuner's point when it is stable, else from the phase-1
+    // point (the tuner can end unstable where the grid hides a peak of a pole near the axis).
+    const bool tuner_stable = results[s].certified.stable;
+    const Eigen::VectorXd from = tuner_stable ? results[s].x : x;
+    if (!tuner_stable && !std::isfinite(norm(from).value)) return;
+    const double before = tuner_stable ? results[s].certified.worst_soft
+                                       : std::numeric_limits<double>::infinity();
+    // Target: polish_floor times the start's first finite norm. A norm still falling
+    // geometrically there tends to an infimum of 0 that no gain attains (a cheap-control
+    // limit); further digits cost evaluations without changing the design.
+    if (!std::isfinite(st.floor_value)) st.floor_value = options.polish_floor * norm(from).value;
+    const BfgsResult b = Bfgs(norm, from, st.floor_value,
+                              options.polish_iterations, options.polish_tolerance,
+                              options.polish_stall, std::max(1.0, from.cwiseAbs().maxCoeff()),
+                              options.polish_restarts);
+    const tuner::CertifiedValues c = tuner::Certify(p, b.x);
+    const bool better = c.stable && c.worst_soft < before;
+    if (better) {
+      results[s].x = b.x;
+      results[s].certified = c;
+    }
+    extra_evaluations[s] += b.evaluations;
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      options.progress(fmt::format(
+          "{} start {}:  polish {}: Soft = {:.6g} -> {:.6g}{}, evaluations = {}, iterations = {} "
+          "({}); seconds: tuner {:.2f}, polish {:.2f}",
+          original.name, s, cycle, before, c.worst_soft, better ? "" : " (kept)", b.evaluations,
+          b.iterations, b.reason, std::chrono::duration<double>(t_polish - t_tune).count(),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t_polish).count()));
+    }
+    // Cycle again only while the polish lowered the tuner's value by more than
+    // polish_cycle_gain (relative): otherwise the tuner's point is where BFGS stops too.
+    if (!(c.stable && c.worst_soft < before * (1.0 - options.polish_cycle_gain))) return;
+    if (results[s].certified.worst_soft <= st.floor_value) return;
+    st.go_on = true;
   };
-  tuner::ParallelFor(static_cast<int>(starts.size()), options.threads,
-                     [&](int s) { run(static_cast<std::size_t>(s)); });
+
+  const int count = static_cast<int>(starts.size());
+  tuner::ParallelFor(count, options.threads, [&](int s) {
+    stabilise(static_cast<std::size_t>(s));
+    cycle_step(static_cast<std::size_t>(s), 0);
+  });
+  // The prune: after cycle 0 every start has its first tuned and polished value; a start
+  // that is unstable or above prune_ratio times the best stable one does no further cycles
+  // (the decision reads all cycle-0 results, so it is the same for any thread count).
+  if (options.prune_ratio > 0.0) {
+    double best_value = std::numeric_limits<double>::infinity();
+    for (const auto& r : results) {
+      if (r.certified.stable) best_value = std::min(best_value, r.certified.worst_soft);
+    }
+    for (std::size_t s = 0; s < results.size(); ++s) {
+      if (!state[s].go_on || !std::isfinite(best_value)) continue;
+      if (!results[s].certified.stable ||
+          results[s].certified.worst_soft > options.prune_ratio * best_value) {
+        state[s].go_on = false;
+        if (options.progress) {
+          options.progress(fmt::format("{} start {}:  pruned: Soft = {:.6g} > {} x best {:.6g}",
+                                       original.name, s, results[s].certified.worst_soft,
+                                       options.prune_ratio, best_value));
+        }
+      }
+    }
+  }
+  tuner::ParallelFor(count, options.threads, [&](int s) {
+    const std::size_t i = static_cast<std::size_t>(s);
+    for (int cycle = 1; cycle <= options.polish_cycles && state[i].go_on; ++cycle) {
+      cycle_step(i, cycle);
+    }
+  });
+
+  // Restarts from perturbed copies of the best start's point: x + restart_scale |x|_inf
+  // N(0, I), restart r drawn from a generator seeded with (seed, r), each then run as a start
+  // (phase 1 if it lost stability, cycles of phases 2 and 3). Independent of each other, so
+  // they run in parallel and the result does not depend on the thread count.
+  if (options.restarts > 0) {
+    std::size_t best_so_far = 0;
+    for (std::size_t s = 1; s < results.size(); ++s) {
+      if (Better(results[s], results[best_so_far])) best_so_far = s;
+    }
+    // Only where the best value was found by one start alone: where two or more starts end
+    // within restart_agreement of it, that basin is already the one that several random
+    // starts find, and the restarts would cost as many starts again.
+    int agreeing = 0;
+    for (const auto& r : results) {
+      if (r.certified.stable &&
+          r.certified.worst_soft <= results[best_so_far].certified.worst_soft *
+                                        (1.0 + options.restart_agreement)) {
+        ++agreeing;
+      }
+    }
+    if (results[best_so_far].certified.stable && agreeing < 2) {
+      const Eigen::VectorXd centre = results[best_so_far].x;
+      const double sigma = options.restart_scale * std::max(centre.cwiseAbs().maxCoeff(), 1e-12);
+      const std::size_t first = starts.size();
+      for (int r = 0; r < options.restarts; ++r) {
+        std::seed_seq seq{static_cast<std::uint64_t>(options.seed), static_cast<std::uint64_t>(2),
+                          static_cast<std::uint64_t>(r)};
+        std::mt19937_64 restart_rng(seq);
+        std::normal_distribution<double> restart_normal(0.0, 1.0);
+        Eigen::VectorXd y = centre;
+        for (int i = 0; i < n; ++i) {
+          y[i] = std::clamp(y[i] + sigma * restart_normal(restart_rng), -options.gain_bound,
+                            options.gain_bound);
+        }
+        starts.push_back(std::move(y));
+      }
+      results.resize(starts.size());
+      extra_evaluations.resize(starts.size(), 0);
+      state.resize(starts.size());
+      tuner::ParallelFor(options.restarts, options.threads, [&](int r) {
+        const std::size_t i = first + static_cast<std::size_t>(r);
+        stabilise(i);
+        for (int cycle = 0; cycle <= options.polish_cycles; ++cycle) {
+          cycle_step(i, cycle);
+          if (!state[i].go_on) break;
+        }
+      });
+    }
+  }
 
   std::size_t best = 0;
   for (std::size_t s = 1; s < results.size(); ++s) {

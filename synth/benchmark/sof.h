@@ -37,7 +37,19 @@
 //           polish_cycle_gain, up to polish_cycles more cycles of phase 2 (from the polished
 //           point, its peak frequency added to the grid) and phase 3: BFGS stops at a kink
 //           where several peaks are equal, which the pointwise epigraph resolves.
-//   result:  the best start by (stable, smallest certified norm, lowest index).
+//   prune:   cycle 0 (phases 1 to 3 above) runs for every start first; a start that is then
+//           unstable or above prune_ratio times the best stable start's norm does no further
+//           cycles (a multistart that abandons dominated starts; the decision reads every
+//           start's cycle-0 value, so it does not depend on the thread count).
+//   restarts: then `restarts` more starts from the best point so far perturbed by
+//           restart_scale |K|_inf N(0, I) (a generator seeded with (seed, restart)): a
+//           basin-hopping step (D. J. Wales and J. P. K. Doye, "Global optimization by
+//           basin-hopping", J. Phys. Chem. A 101, 1997) for plants whose starts end in
+//           different local minima; each runs phases 1 to 3 with their cycles as a start.
+//           Skipped when two or more stable starts end within restart_agreement of the best
+//           (that minimum is the one that several random starts find already).
+//   result:  the best start by (stable, smallest certified norm, lowest index), restarts
+//           included (they follow the starts in the index order).
 // Starts run on `threads` threads; every start is computed independently and the choice is
 // ordered, so the result (the bytes of K) is the same for any thread count.
 //
@@ -73,8 +85,10 @@ struct SofOptions {
   double stabilise_margin = 1e-3;  // phase 1 stops at alpha <= -margin * max(1, max|eig(A)|)
   int stabilise_retries = 4;    // phase 1 from perturbed points while above the target
   int grid_points = 40;         // log-spaced points per decade range (plus DC and |poles|)
-  // Inner solver: SLSQP, x tolerance 1e-8 (1e-7, the tuner default, stops AC1 at 2.5e-8).
-  tuner::InnerOptions inner{tuner::Solver::kSlsqp, 400, 1e-8};
+  // Inner solver: SLSQP, x tolerance 1e-8 (1e-7, the tuner default, stops AC1 at 2.5e-8),
+  // stopped when 50 evaluations lower the best value by at most 0.1 % (inner_solver.h): a
+  // round that crawls at the evaluation limit hands over to the next round or the polish.
+  tuner::InnerOptions inner{tuner::Solver::kSlsqp, 400, 1e-8, 50, 1e-3};
   bool pointwise_epigraph = true;  // one constraint per grid frequency (tuner.h)
   int exact_peak_from_round = 2;  // then the exact norm as a row too (tuner.h)
   int max_refinements = 4;
@@ -91,6 +105,17 @@ struct SofOptions {
   // (relative).
   int polish_cycles = 2;
   double polish_cycle_gain = 1e-3;
+  // Dominated starts: after every start's cycle 0 (phases 1 to 3), a start that is unstable
+  // or whose certified norm is above prune_ratio times the best stable start's does no further
+  // cycles (0: off).
+  double prune_ratio = 2.0;
+  // Restarts from the best start's point perturbed by restart_scale |K|_inf N(0, I) (seeded
+  // with (seed, restart)), each run as one more start (0: none).
+  // Only when fewer than two stable starts end within restart_agreement (relative) of the
+  // best one.
+  int restarts = 2;
+  double restart_scale = 0.1;
+  double restart_agreement = 1e-3;
   // Progress lines, called from one thread at a time, never when null.
   std::function<void(const std::string&)> progress;
 };
@@ -103,7 +128,7 @@ struct SofResult {
   double tuner_norm = 0.0;      // the tuner's certified worst soft value
   bool stable = false;
   double seconds = 0.0;         // wall time of SolveSof
-  int best_start = 0;
+  int best_start = 0;           // 0..random_starts: a start; above: a restart (sof.h)
   int evaluations = 0;          // epigraph evaluations over all starts
 };
 

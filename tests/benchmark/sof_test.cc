@@ -69,6 +69,63 @@ TEST(SolveSof, SameBytesAcrossRunsAndThreadCounts) {
   EXPECT_EQ(a.best_start, c.best_start);
 }
 
+// The prune (sof.h): after cycle 0 every start has its value, and only starts within
+// prune_ratio of the best continue. The best start of cycle 0 is never pruned and later cycles
+// only accept improvements, so the result is never above the cycle-0-only result (no later
+// cycles at all); and the prune reads every start's cycle-0 value, so the bytes of K do not
+// depend on the thread count.
+TEST(SolveSof, PruneNeverAboveTheCycleZeroBestAndSameBytesAcrossThreadCounts) {
+  for (const char* name : {"HE1", "AC2"}) {
+    const LftPlant plant = Plant(name);
+    SofOptions cycle0;
+    cycle0.threads = 1;
+    cycle0.polish_cycles = 0;
+    cycle0.restarts = 0;  // restarts start from the best point, which differs between the two
+    SofOptions pruned;
+    pruned.prune_ratio = 1.0;  // every start but the cycle-0 best stops after cycle 0
+    pruned.threads = 1;
+    pruned.restarts = 0;
+    SofOptions pruned2 = pruned;
+    pruned2.threads = 2;
+    const SofResult r0 = SolveSof(plant, cycle0);
+    const SofResult a = SolveSof(plant, pruned);
+    const SofResult b = SolveSof(plant, pruned2);
+    ASSERT_TRUE(r0.stable && a.stable) << name;
+    EXPECT_LE(a.tuner_norm, r0.tuner_norm) << name;
+    EXPECT_TRUE(SameBytes(a.K, b.K)) << name;
+    EXPECT_EQ(a.best_start, b.best_start) << name;
+  }
+}
+
+// Restarts (sof.h) only add candidates after the starts, and ties keep the lower index: the
+// result is never above the one without them, and the same bytes for any thread count; where
+// the starts agree they are skipped.
+TEST(SolveSof, RestartsNeverWorseAndSameBytesAcrossThreadCounts) {
+  for (const char* name : {"HE1", "REA1"}) {
+    const LftPlant plant = Plant(name);
+    SofOptions none;
+    none.threads = 1;
+    none.restarts = 0;
+    SofOptions with = none;
+    with.restarts = 3;
+    with.restart_agreement = 0.0;  // restarts unless two starts end at exactly the best value
+    SofOptions with2 = with;
+    with2.threads = 2;
+    const SofResult r0 = SolveSof(plant, none);
+    const SofResult a = SolveSof(plant, with);
+    const SofResult b = SolveSof(plant, with2);
+    ASSERT_TRUE(r0.stable && a.stable) << name;
+    EXPECT_LE(a.tuner_norm, r0.tuner_norm) << name;
+    EXPECT_TRUE(SameBytes(a.K, b.K)) << name;
+    EXPECT_EQ(a.best_start, b.best_start) << name;
+    // With every stable start counted as agreeing, the restarts are skipped: the run without
+    // restarts, byte for byte.
+    SofOptions agree = with;
+    agree.restart_agreement = 1e300;
+    EXPECT_TRUE(SameBytes(SolveSof(plant, agree).K, r0.K)) << name;
+  }
+}
+
 // Known optimum. dx = a x + w + u, z = [x; r u], y = x, u = k y (a < 0):
 //   T(s) = [1; r k] / (s - a - k),  stable for k < -a, a first-order low-pass, so
 //   ||T||_inf = |T(0)| = sqrt(1 + r^2 k^2) / (-a - k) =: g(k).
