@@ -1,18 +1,15 @@
 #include "sim/campaign.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 #include "sim/airframes.h"
 #include "synth/io/input_error.h"
+#include "synth/parallel/parallel_for.h"
 
 namespace ftc::sim {
 
@@ -151,37 +148,14 @@ CampaignResult RunCampaign(const Scenario& base, const CampaignSpec& spec, int t
   result.runs.resize(static_cast<std::size_t>(spec.runs));
   RunOptions opt;
   opt.keep_log = false;
-  std::atomic<int> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&] {
-    for (int i = next++; i < spec.runs && !failed; i = next++) {
-      try {
-        CampaignRun& r = result.runs[static_cast<std::size_t>(i)];
-        Scenario s = base;
-        r.faults = DrawCampaignFaults(spec, af->num_rotors, i);
-        s.faults = r.faults;
-        s.noise.seed = base.noise.seed + static_cast<std::uint64_t>(i);
-        r.metrics = af->run(s, opt).metrics;
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        failed = true;
-      }
-    }
-  };
-  const int hardware = static_cast<int>(std::thread::hardware_concurrency());
-  const int n = std::max(1, std::min(spec.runs, threads > 0 ? threads : std::max(1, hardware)));
-  if (n == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<std::size_t>(n));
-    for (int t = 0; t < n; ++t) pool.emplace_back(worker);
-    for (std::thread& t : pool) t.join();
-  }
-  if (error) std::rethrow_exception(error);
+  parallel::ParallelFor(spec.runs, threads, [&](int i) {
+    CampaignRun& r = result.runs[static_cast<std::size_t>(i)];
+    Scenario s = base;
+    r.faults = DrawCampaignFaults(spec, af->num_rotors, i);
+    s.faults = r.faults;
+    s.noise.seed = base.noise.seed + static_cast<std::uint64_t>(i);
+    r.metrics = af->run(s, opt).metrics;
+  });
   result.summary = SummarizeCampaign(result.runs);
   return result;
 }

@@ -20,12 +20,10 @@
 // smallest of m) over the recovered runs (NaN if none); worst RMS = the largest time-referenced
 // RMS position error over the runs that did not crash, with its run index (-1 if all crashed).
 //
-// Threads: runs are independent, so T std::threads take run indices from an atomic counter and
-// write only their own slot; the summary is computed afterwards in index order, so it is
-// identical for any T. (sim does not depend on the tuner, so it does not use synth/tuner's
-// ParallelFor, and a thread loop has no place in io, the input library; a dozen lines of
-// std::thread here keep that layering, and add what the tuner's does not need: an exception in a
-// run is rethrown in the caller.)
+// Threads: runs are independent, so they run under ParallelFor (synth/parallel/parallel_for.h:
+// up to T threads within the process-wide thread budget) and each writes only its own slot; the
+// summary is computed afterwards in index order, so it is identical for any T. An exception in
+// a run is rethrown in the caller: the lowest failing run's, whatever T.
 #include <cstdint>
 #include <vector>
 

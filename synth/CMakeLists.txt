@@ -1,4 +1,5 @@
 # synth/: the synthesis side. Layers, bottom to top (no arrow runs back up):
+#   parallel/    ParallelFor with a process-wide thread budget (header-only, depends on nothing)
 #   lti/  state space, interconnection, frequency response, exact norms, Lyapunov,
 #         pole placement, step response, margins
 #   io/          user-input errors with file and line, YAML/JSON reading, JSON writer
@@ -11,6 +12,7 @@
 #   design/      the multi-model design problem and its evaluation (Tables 2 and 3)
 #   report/      text and JSON reports
 #   cli/         the ftcsynth command: argument parsing only, calls the libraries
+add_subdirectory(parallel)
 add_subdirectory(lti)
 add_subdirectory(io)
 add_subdirectory(goals)

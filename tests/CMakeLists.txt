@@ -18,6 +18,7 @@ function(ftc_add_test name)
   endif()
 endfunction()
 
+add_subdirectory(parallel)
 add_subdirectory(lti)
 add_subdirectory(io)
 add_subdirectory(goals)

@@ -15,7 +15,7 @@
 #include "synth/lti/frequency_response.h"
 #include "synth/lti/hinf_norm.h"
 #include "synth/lti/poles.h"
-#include "synth/tuner/parallel_for.h"
+#include "synth/parallel/parallel_for.h"
 #include "synth/tuner/tuner.h"
 
 namespace ftc::benchmark {
@@ -383,7 +383,7 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
       if (results[s].certified.worst_soft <= floor_value) break;
     }
   };
-  tuner::ParallelFor(static_cast<int>(starts.size()), options.threads,
+  parallel::ParallelFor(static_cast<int>(starts.size()), options.threads,
                      [&](int s) { run(static_cast<std::size_t>(s)); });
 
   std::size_t best = 0;

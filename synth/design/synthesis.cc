@@ -8,7 +8,7 @@
 #include <mutex>
 
 #include "synth/design/robust.h"
-#include "synth/tuner/parallel_for.h"
+#include "synth/parallel/parallel_for.h"
 
 namespace ftc::design {
 
@@ -92,7 +92,7 @@ SynthesisResult Synthesize(const config::DesignConfig& config, const tuner::Tune
   // its loop's name.
   std::mutex progress_mutex;
   std::vector<LoopSynthesis> loops(config.loops.size());
-  tuner::ParallelFor(static_cast<int>(config.loops.size()), options.threads, [&](int index) {
+  parallel::ParallelFor(static_cast<int>(config.loops.size()), options.threads, [&](int index) {
     const config::LoopConfig& loop = config.loops[static_cast<std::size_t>(index)];
     const auto t1 = std::chrono::steady_clock::now();
     // This loop's own lines as they are, the tuner's prefixed with the loop's name.

@@ -13,5 +13,5 @@ add_library(ftc_tuner
 add_library(ftc::tuner ALIAS ftc_tuner)
 target_include_directories(ftc_tuner PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(ftc_tuner PUBLIC cxx_std_20)
-target_link_libraries(ftc_tuner PUBLIC ftc::goals ftc::control Threads::Threads
+target_link_libraries(ftc_tuner PUBLIC ftc::goals ftc::control ftc::parallel Threads::Threads
                       PRIVATE ${NLOPT_LIBRARIES} PkgConfig::IPOPT fmt::fmt ftc_warnings)

@@ -8,7 +8,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "synth/tuner/parallel_for.h"
+#include "synth/parallel/parallel_for.h"
 
 namespace ftc::tuner {
 namespace {
@@ -312,7 +312,7 @@ TunerResult Tune(const TuningProblem& problem, const TunerOptions& options) {
   TunerResult result;
   result.starts.resize(starts.size());
   std::mutex progress_mutex;
-  ParallelFor(static_cast<int>(starts.size()), options.threads, [&](int s) {
+  parallel::ParallelFor(static_cast<int>(starts.size()), options.threads, [&](int s) {
     result.starts[static_cast<std::size_t>(s)] = RunStart(
         problem, s, fmt::format("start {}", s), starts[static_cast<std::size_t>(s)], options,
         progress_mutex);

@@ -1,2 +1,1 @@
 ftc_add_test(tuner_test SOURCES tuner_test.cc LIBS ftc::tuner)
-ftc_add_test(tuner_parallel_for_test SOURCES parallel_for_test.cc LIBS Threads::Threads)
