@@ -25,6 +25,12 @@
 // its exact value (goal.h CertifiedWithGradient: the H-infinity norm on the band, gradient at
 // the peak, HIFOO's function) minus t, so that no iterate can hide a peak between grid points;
 // an unstable iterate gets the capped value there. One H-infinity norm per goal per evaluation.
+//
+// Threads: the points (models) of an evaluation are independent, so Evaluate runs them under
+// ParallelFor (synth/parallel/parallel_for.h) on up to `threads` threads (0: one per hardware
+// thread; helpers only as far as the process-wide budget has them free). Each point writes only
+// its own rows, and the maxima over the points are taken afterwards in point order, so the
+// evaluation is the same bits for any thread count.
 
 #include <Eigen/Dense>
 #include <vector>
@@ -45,7 +51,8 @@ struct EpigraphEvaluation {
 
 class Epigraph {
  public:
-  explicit Epigraph(const TuningProblem& problem, bool pointwise = false, bool exact_peak = false);
+  explicit Epigraph(const TuningProblem& problem, bool pointwise = false, bool exact_peak = false,
+                    int threads = 1);
 
   int num_params() const { return problem_.num_params; }
   int num_constraints() const { return num_constraints_; }
@@ -59,6 +66,8 @@ class Epigraph {
   bool pointwise_ = false;
   bool exact_peak_ = false;
   int num_constraints_ = 0;
+  int threads_ = 1;
+  std::vector<int> first_row_;  // first constraint row of each point
 };
 
 }  // namespace ftc::tuner

@@ -61,19 +61,19 @@ StartResult RunStart(TuningProblem problem, int index, const std::string& label,
   // With guard_rounds, the start point competes as round -1 (tuner.h).
   Eigen::VectorXd best_x = x0;
   CertifiedValues best_certified;
-  if (options.guard_rounds) best_certified = Certify(problem, x0);
+  if (options.guard_rounds) best_certified = Certify(problem, x0, options.threads);
   for (int round = 0; round <= options.max_refinements; ++round) {
     // Built each round: in pointwise form the row count follows the (refined) grids.
     const bool exact_peak =
         options.exact_peak_from_round >= 0 && round >= options.exact_peak_from_round;
-    const Epigraph epigraph(problem, options.pointwise_epigraph, exact_peak);
+    const Epigraph epigraph(problem, options.pointwise_epigraph, exact_peak, options.threads);
     const InnerResult inner =
         SolveInner(epigraph, z, problem.lower, problem.upper, options.inner);
     z = inner.z;
     r.evaluations += inner.evaluations;
     r.status = inner.status;
     r.x = z.head(n);
-    r.certified = Certify(problem, r.x);
+    r.certified = Certify(problem, r.x, options.threads);
     if ((round == 0 && !options.guard_rounds) || Better(r.certified, best_certified)) {
       best_x = r.x;
       best_certified = r.certified;
@@ -82,9 +82,11 @@ StartResult RunStart(TuningProblem problem, int index, const std::string& label,
                 (r.certified.worst_hard <= 1.0 && r.certified.held_excess <= 0.0))) {
       z.head(n) = best_x;  // the next round starts again from the best point (tuner.h)
     }
-    // Compare certified and grid values; refine the grids where they differ.
-    bool agree = true;
-    for (std::size_t p = 0; p < problem.points.size(); ++p) {
+    // Compare certified and grid values; refine the grids where they differ. Each point's
+    // goals are compared and refined by one task, which touches only that point.
+    std::vector<char> point_agrees(problem.points.size(), 1);
+    parallel::ParallelFor(static_cast<int>(problem.points.size()), options.threads, [&](int pi) {
+      const std::size_t p = static_cast<std::size_t>(pi);
       auto& point = problem.points[p];
       const Eigen::MatrixXd K = point.gain.Evaluate(r.x);
       for (std::size_t g = 0; g < point.goals.size(); ++g) {
@@ -102,10 +104,12 @@ StartResult RunStart(TuningProblem problem, int index, const std::string& label,
         if (misses || hard_violated) {
           const goals::GoalValue exact = goal.Certified(K);
           goal.AddFrequency(exact.frequency);
-          agree = false;
+          point_agrees[p] = 0;
         }
       }
-    }
+    });
+    const bool agree =
+        std::all_of(point_agrees.begin(), point_agrees.end(), [](char a) { return a != 0; });
     say(fmt::format("  {} round {}: Soft = {}, Hard = {}, stable = {}, evaluations = {} ({}){}",
                     label, round, Value(r.certified.worst_free), Value(r.certified.worst_hard),
                     r.certified.stable ? "yes" : "no", inner.evaluations, inner.status,
@@ -155,16 +159,17 @@ CertifiedValues Summarize(const TuningProblem& problem, std::vector<std::vector<
 
 }  // namespace
 
-CertifiedValues Certify(const TuningProblem& problem, const Eigen::VectorXd& x) {
-  std::vector<std::vector<double>> values;
-  std::vector<double> abscissa;
-  for (const auto& point : problem.points) {
+CertifiedValues Certify(const TuningProblem& problem, const Eigen::VectorXd& x, int threads) {
+  // The points are independent: each task fills its own slots (summarised in point order).
+  std::vector<std::vector<double>> values(problem.points.size());
+  std::vector<double> abscissa(problem.points.size());
+  parallel::ParallelFor(static_cast<int>(problem.points.size()), threads, [&](int pi) {
+    const std::size_t p = static_cast<std::size_t>(pi);
+    const auto& point = problem.points[p];
     const Eigen::MatrixXd K = point.gain.Evaluate(x);
-    std::vector<double> v;
-    for (const auto& goal : point.goals) v.push_back(goal.Certified(K).value);
-    values.push_back(std::move(v));
-    abscissa.push_back(goals::ClosedLoopSpectralAbscissa(point.stability_plant, K, false).value);
-  }
+    for (const auto& goal : point.goals) values[p].push_back(goal.Certified(K).value);
+    abscissa[p] = goals::ClosedLoopSpectralAbscissa(point.stability_plant, K, false).value;
+  });
   return Summarize(problem, std::move(values), std::move(abscissa));
 }
 

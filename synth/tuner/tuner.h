@@ -40,9 +40,13 @@
 // stages have run.
 // The worst value of stage 1 is never given up (it is held), so the final point is a
 // lexicographic min-max point of the sorted goal values as far as the stages go.
-// Starts run in parallel (std::thread), each on its own copy of the problem; since every start
-// is computed independently and the choice among them is ordered, the result is the same
-// for any thread count, and the same bytes for the same input and seed.
+// Starts run in parallel (synth/parallel/parallel_for.h), each on its own copy of the problem;
+// within a start, the models (points) of each epigraph evaluation, certification and grid
+// comparison run in parallel too, with the threads the process-wide budget has free (so a
+// start, or a lexicographic stage, left running alone uses the cores the others gave back).
+// Since every start and every point is computed independently and all combining is in index
+// order, the result is the same for any thread count, and the same bytes for the same input
+// and seed.
 
 #include <cstdint>
 #include <functional>
@@ -121,7 +125,9 @@ struct TunerResult {
 };
 
 // Certified values of every goal at x (exact norms; no gradients); held bounds as in `problem`.
-CertifiedValues Certify(const TuningProblem& problem, const Eigen::VectorXd& x);
+// The points are certified on up to `threads` threads (0: one per hardware thread; the
+// process-wide budget of synth/parallel/parallel_for.h); the result is the same for any count.
+CertifiedValues Certify(const TuningProblem& problem, const Eigen::VectorXd& x, int threads = 1);
 
 TunerResult Tune(const TuningProblem& problem, const TunerOptions& options);
 
