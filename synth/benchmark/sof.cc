@@ -15,8 +15,8 @@
 #include "synth/lti/frequency_response.h"
 #include "synth/lti/hinf_norm.h"
 #include "synth/lti/poles.h"
+#include "synth/parallel/parallel_for.h"
 #include "synth/tuner/nonsmooth_bfgs.h"
-#include "synth/tuner/parallel_for.h"
 #include "synth/tuner/tuner.h"
 
 namespace ftc::benchmark {
@@ -301,7 +301,7 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
   };
 
   const int count = static_cast<int>(starts.size());
-  tuner::ParallelFor(count, options.threads, [&](int s) {
+  parallel::ParallelFor(count, options.threads, [&](int s) {
     stabilise(static_cast<std::size_t>(s));
     cycle_step(static_cast<std::size_t>(s), 0);
   });
@@ -326,7 +326,7 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
       }
     }
   }
-  tuner::ParallelFor(count, options.threads, [&](int s) {
+  parallel::ParallelFor(count, options.threads, [&](int s) {
     const std::size_t i = static_cast<std::size_t>(s);
     for (int cycle = 1; cycle <= options.polish_cycles && state[i].go_on; ++cycle) {
       cycle_step(i, cycle);
@@ -372,7 +372,7 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
       results.resize(starts.size());
       extra_evaluations.resize(starts.size(), 0);
       state.resize(starts.size());
-      tuner::ParallelFor(options.restarts, options.threads, [&](int r) {
+      parallel::ParallelFor(options.restarts, options.threads, [&](int r) {
         const std::size_t i = first + static_cast<std::size_t>(r);
         stabilise(i);
         for (int cycle = 0; cycle <= options.polish_cycles; ++cycle) {
