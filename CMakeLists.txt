@@ -45,6 +45,9 @@ endif()
 add_library(ftc_warnings INTERFACE)
 target_compile_options(ftc_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+# ftc_add_library, ftc_add_test.
+include(cmake/ftc_helpers.cmake)
+
 add_subdirectory(runtime)
 add_subdirectory(synth)
 add_subdirectory(codegen)

@@ -2,7 +2,7 @@
 # derived data) into the runtime's airframe header; it depends on airframe, control and io,
 # never on the tuner or the goals. ftc_codegen_files and the ftccodegen tool add the file
 # readers (synth/config) on top.
-add_library(ftc_codegen
+ftc_add_library(codegen
   sha256.cc
   cpp_literal.cc
   codegen_input.cc
@@ -10,15 +10,10 @@ add_library(ftc_codegen
   header_emitter.cc
   generate_header.cc
 )
-add_library(ftc::codegen ALIAS ftc_codegen)
-target_include_directories(ftc_codegen PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_features(ftc_codegen PUBLIC cxx_std_20)
-target_link_libraries(ftc_codegen PUBLIC ftc::airframe ftc::control ftc::io PRIVATE ftc_warnings)
+target_link_libraries(ftc_codegen PUBLIC ftc::airframe ftc::control ftc::io)
 
-add_library(ftc_codegen_files generate_from_files.cc)
-add_library(ftc::codegen_files ALIAS ftc_codegen_files)
-target_link_libraries(ftc_codegen_files PUBLIC ftc::codegen ftc::airframe_file ftc::config
-                      PRIVATE ftc_warnings)
+ftc_add_library(codegen_files generate_from_files.cc)
+target_link_libraries(ftc_codegen_files PUBLIC ftc::codegen ftc::airframe_file ftc::config)
 
 add_executable(ftccodegen ftccodegen_main.cc)
 target_link_libraries(ftccodegen PRIVATE ftc::codegen_files CLI11::CLI11 ftc_warnings)

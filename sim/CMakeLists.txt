@@ -1,10 +1,8 @@
 # sim/: nonlinear 6-DOF plant, scenarios and the closed loop with the runtime controller
 # (README.md in this folder). Depends on the runtime, on io (YAML, JSON) and on the plot writer
 # (synth/report/plot_writer.h, PLplot) for the plots of a run.
-add_library(ftc_sim plant.cc scenario.cc run.cc run_values.cc run_plots.cc airframes.cc campaign.cc
-            fault_set.cc)
-add_library(ftc::sim ALIAS ftc_sim)
-target_include_directories(ftc_sim PUBLIC ${PROJECT_SOURCE_DIR})
+ftc_add_library(sim plant.cc scenario.cc run.cc run_values.cc run_plots.cc airframes.cc campaign.cc
+                fault_set.cc)
 
 # The airframe registry (airframes.cc) is every header in generated/: a header's file stem is
 # its config name and its namespace under ftc_generated. Re-globbed at every build, so a header
@@ -31,8 +29,7 @@ string(APPEND ftc_sim_registry "#endif\n")
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/airframe_registry.inc
      CONTENT "${ftc_sim_registry}" @ONLY)
 target_include_directories(ftc_sim PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_compile_features(ftc_sim PUBLIC cxx_std_20)
-target_link_libraries(ftc_sim PUBLIC ftc::runtime ftc::io ftc::plot_writer PRIVATE ftc_warnings)
+target_link_libraries(ftc_sim PUBLIC ftc::runtime ftc::io ftc::plot_writer)
 
 add_executable(ftcsim ftcsim_main.cc)
 target_link_libraries(ftcsim PRIVATE ftc::sim CLI11::CLI11 ftc_warnings)

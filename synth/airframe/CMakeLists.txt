@@ -1,7 +1,7 @@
 # The airframe as data (mass, inertia, rotor layout, limits, MRAC parameters) and what follows
 # from it: B_CA (eq. 4), its pseudo-inverse (eq. 5), LAE -> LVE (eqs. 11-12 generalised),
 # Upsilon_0 (eq. 7), the physical checks, and the MRAC model (eqs. 18-21, Lyapunov P).
-add_library(ftc_airframe
+ftc_add_library(airframe
   airframe.cc
   rotor_geometry.cc
   control_allocation.cc
@@ -11,7 +11,4 @@ add_library(ftc_airframe
   airframe_derived.cc
   mrac_model.cc
 )
-add_library(ftc::airframe ALIAS ftc_airframe)
-target_include_directories(ftc_airframe PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_features(ftc_airframe PUBLIC cxx_std_20)
-target_link_libraries(ftc_airframe PUBLIC ftc::control ftc::lti Eigen3::Eigen PRIVATE ftc_warnings)
+target_link_libraries(ftc_airframe PUBLIC ftc::control ftc::lti Eigen3::Eigen)

@@ -1,12 +1,9 @@
 # The commands of ftcsynth as a library (so they can be tested), and the executable, which
 # only parses arguments and calls them.
-add_library(ftc_cli lti_command.cc evaluate_command.cc synthesize_command.cc sof_command.cc
+ftc_add_library(cli lti_command.cc evaluate_command.cc synthesize_command.cc sof_command.cc
             flight_verification.cc)
-add_library(ftc::cli ALIAS ftc_cli)
-target_include_directories(ftc_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_features(ftc_cli PUBLIC cxx_std_20)
 target_link_libraries(ftc_cli PUBLIC ftc::io ftc::lti ftc::config ftc::design ftc::report ftc::benchmark
-                      ftc::codegen ftc::plots ftc::sim fmt::fmt PRIVATE ftc_warnings)
+                      ftc::codegen ftc::plots ftc::sim fmt::fmt)
 target_compile_definitions(ftc_cli PRIVATE FTC_VERSION_STRING="${PROJECT_VERSION}")
 
 add_executable(ftcsynth main.cc)

@@ -1,4 +1,4 @@
-add_library(ftc_lti
+ftc_add_library(lti
   state_space.cc
   interconnect.cc
   frequency_response.cc
@@ -14,10 +14,7 @@ add_library(ftc_lti
   sparse_frequency_response.cc
   sparse_hinf_norm.cc
 )
-add_library(ftc::lti ALIAS ftc_lti)
-target_include_directories(ftc_lti PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_features(ftc_lti PUBLIC cxx_std_20)
-target_link_libraries(ftc_lti PUBLIC Eigen3::Eigen PRIVATE ftc_warnings)
+target_link_libraries(ftc_lti PUBLIC Eigen3::Eigen)
 
 # SuiteSparse UMFPACK for the sparse LU of umfpack_lu.h (libsuitesparse-dev, .ci/install-deps).
 find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)

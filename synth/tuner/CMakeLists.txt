@@ -5,13 +5,10 @@
 find_package(NLopt REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-add_library(ftc_tuner
+ftc_add_library(tuner
   epigraph.cc
   inner_solver.cc
   tuner.cc
 )
-add_library(ftc::tuner ALIAS ftc_tuner)
-target_include_directories(ftc_tuner PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_features(ftc_tuner PUBLIC cxx_std_20)
 target_link_libraries(ftc_tuner PUBLIC ftc::goals ftc::control Threads::Threads
-                      PRIVATE ${NLOPT_LIBRARIES} PkgConfig::IPOPT fmt::fmt ftc_warnings)
+                      PRIVATE ${NLOPT_LIBRARIES} PkgConfig::IPOPT fmt::fmt)
