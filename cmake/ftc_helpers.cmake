@@ -1,5 +1,8 @@
 # CMake helpers of the project, included by the top-level CMakeLists.txt before any subdirectory.
 
+# ftc_generated_headers(PREFIX SOURCE_DIR): the list of generated/*.hpp (generated/manifest.txt).
+include(${CMAKE_CURRENT_LIST_DIR}/ftc_generated.cmake)
+
 # ftc_add_library(NAME SOURCES...) makes the library ftc_NAME and its alias ftc::NAME, with the
 # repository root as its public include directory (includes are "synth/lti/state_space.h"),
 # C++20, and the project's warnings (ftc_warnings, private: not passed on to dependants). The

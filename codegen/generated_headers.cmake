@@ -1,4 +1,4 @@
-# Regenerates (MODE=update) or checks (MODE=check) the headers listed in generated/manifest.txt.
+# Regenerates (MODE=update) or checks (MODE=check) the ftccodegen headers of generated/manifest.txt.
 #   cmake -DTOOL=<ftccodegen> -DSOURCE_DIR=<repo> -DMODE=check -DWORK_DIR=<tmp> -P this_file
 # check: writes each header into WORK_DIR and compares it byte for byte with generated/NAME.hpp;
 # any difference (or a missing header) fails, naming the header and the fix.
@@ -20,22 +20,13 @@ else()
   message(FATAL_ERROR "generated_headers.cmake: MODE must be check or update")
 endif()
 
-file(STRINGS "${SOURCE_DIR}/generated/manifest.txt" lines)
+include("${CMAKE_CURRENT_LIST_DIR}/../cmake/ftc_generated.cmake")
+ftc_generated_headers(manifest "${SOURCE_DIR}")
 set(failed "")
 set(count 0)
-foreach(line IN LISTS lines)
-  string(STRIP "${line}" line)
-  if(line STREQUAL "" OR line MATCHES "^#")
-    continue()
-  endif()
-  string(REGEX REPLACE "[ \t]+" ";" fields "${line}")
-  list(LENGTH fields n)
-  if(NOT n EQUAL 3)
-    message(FATAL_ERROR "generated/manifest.txt: expected NAME AIRFRAME GAINS, got '${line}'")
-  endif()
-  list(GET fields 0 name)
-  list(GET fields 1 airframe)
-  list(GET fields 2 gains)
+foreach(name IN LISTS manifest_CODEGEN_NAMES)
+  set(airframe "${manifest_${name}_AIRFRAME}")
+  set(gains "${manifest_${name}_GAINS}")
   execute_process(
     COMMAND "${TOOL}" --airframe "${SOURCE_DIR}/${airframe}" --gains "${SOURCE_DIR}/${gains}"
             --name "${name}" --out "${out_dir}/${name}.hpp"

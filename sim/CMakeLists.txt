@@ -4,24 +4,18 @@
 ftc_add_library(sim plant.cc scenario.cc run.cc run_values.cc run_plots.cc airframes.cc campaign.cc
                 fault_set.cc)
 
-# The airframe registry (airframes.cc) is every header in generated/: a header's file stem is
-# its config name and its namespace under ftc_generated. Re-globbed at every build, so a header
-# written by `ftcsynth --config` is flown by the next build of ftcsim without any C++ edit.
-file(GLOB ftc_sim_generated_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generated/*.hpp)
-list(SORT ftc_sim_generated_headers)
-set(ftc_sim_registry "// Written by sim/CMakeLists.txt from generated/*.hpp: do not edit.\n")
+# The airframe registry (airframes.cc) is every header of generated/manifest.txt
+# (ftc_generated_headers): a header's name is its config name and its namespace under
+# ftc_generated. A header added to the manifest is flown by the next build of ftcsim without any
+# C++ edit.
+ftc_generated_headers(ftc_sim_generated ${PROJECT_SOURCE_DIR})
+set(ftc_sim_registry "// Written by sim/CMakeLists.txt from generated/manifest.txt: do not edit.\n")
 string(APPEND ftc_sim_registry "#ifdef FTC_SIM_REGISTRY_INCLUDES\n")
-foreach(header ${ftc_sim_generated_headers})
-  get_filename_component(stem ${header} NAME_WE)
-  if(NOT stem MATCHES "^[A-Za-z_][A-Za-z0-9_]*$")
-    message(FATAL_ERROR "generated/${stem}.hpp: the file stem must be a C++ identifier "
-                        "(it is the header's namespace)")
-  endif()
+foreach(stem ${ftc_sim_generated_NAMES})
   string(APPEND ftc_sim_registry "#include \"generated/${stem}.hpp\"\n")
 endforeach()
 string(APPEND ftc_sim_registry "#else\n")
-foreach(header ${ftc_sim_generated_headers})
-  get_filename_component(stem ${header} NAME_WE)
+foreach(stem ${ftc_sim_generated_NAMES})
   string(APPEND ftc_sim_registry "FTC_SIM_AIRFRAME(${stem}),\n")
 endforeach()
 string(APPEND ftc_sim_registry "#endif\n")

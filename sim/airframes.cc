@@ -1,7 +1,7 @@
 // sim/airframes.cc - the airframe registry: one entry per header in generated/.
 //
-// No C++ here knows an airframe's name: CMake lists generated/*.hpp at configure time (a
-// CONFIGURE_DEPENDS glob, so a new header is picked up by the next build) and writes
+// No C++ here knows an airframe's name: CMake reads the list generated/manifest.txt at configure
+// time (a configure dependency, so a new line is picked up by the next build) and writes
 // airframe_registry.inc with one `#include` and one FTC_SIM_AIRFRAME(namespace) line per header
 // (sim/CMakeLists.txt). Scenarios name an airframe by its config name (the header's kName,
 // which is also its namespace under ftc_generated and its file stem).

@@ -5,24 +5,12 @@ target_compile_definitions(cli_lti_test PRIVATE FTCSYNTH_EXE="$<TARGET_FILE:ftcs
 add_dependencies(cli_lti_test ftcsynth)
 
 # The committed headers of every design configuration are what ftcsynth produces now: every
-# models/*.yaml whose `output: header:` names a file in generated/ gets one test (the list is
-# re-globbed at every build, so a new airframe's configuration is checked without editing this).
-file(GLOB ftc_design_configs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.yaml)
-list(SORT ftc_design_configs)
-foreach(config_file ${ftc_design_configs})
-  file(STRINGS ${config_file} header_lines REGEX "^[ ]+header:[ ]*[^ #]+")
-  if(NOT header_lines)
-    continue()
-  endif()
-  list(GET header_lines 0 header_line)
-  string(REGEX REPLACE "^[ ]+header:[ ]*([^ #]+).*$" "\\1" header_rel "${header_line}")
-  get_filename_component(config_dir ${config_file} DIRECTORY)
-  get_filename_component(header ${header_rel} ABSOLUTE BASE_DIR ${config_dir})
-  get_filename_component(header_dir ${header} DIRECTORY)
-  if(NOT header_dir STREQUAL "${PROJECT_SOURCE_DIR}/generated")
-    continue()
-  endif()
-  get_filename_component(config ${config_file} NAME_WE)
+# `NAME CONFIG` line of generated/manifest.txt (ftc_generated_headers) gets one test, so a new
+# airframe's configuration is checked once its line is there, without editing this file.
+ftc_generated_headers(ftc_cli_generated ${PROJECT_SOURCE_DIR})
+foreach(config ${ftc_cli_generated_CONFIG_NAMES})
+  set(config_file ${PROJECT_SOURCE_DIR}/${ftc_cli_generated_${config}_CONFIG})
+  set(header ${PROJECT_SOURCE_DIR}/generated/${config}.hpp)
   # A robust design (top-level `uncertainty:`) tunes several rounds on a multiple of the models
   # (models/hexa_payload.yaml: about 4 times hexa's synthesis, docs/designs.md): its
   # regeneration is checked in the Release build only, as the determinism reruns below.

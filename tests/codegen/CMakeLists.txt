@@ -39,14 +39,11 @@ foreach(golden hexa_npnpnp quad_x_custom)
   ftc_header_compile_tests(golden_${golden} ${CMAKE_CURRENT_SOURCE_DIR}/golden/${golden}.hpp
                            ftc_generated::${golden})
 endforeach()
-file(STRINGS ${PROJECT_SOURCE_DIR}/generated/manifest.txt manifest REGEX "^[a-z]")
-foreach(line IN LISTS manifest)
-  string(REGEX MATCH "^[A-Za-z0-9_]+" name "${line}")
+ftc_generated_headers(ftc_codegen_generated ${PROJECT_SOURCE_DIR})
+foreach(name ${ftc_codegen_generated_NAMES})
   ftc_header_compile_tests(${name} ${PROJECT_SOURCE_DIR}/generated/${name}.hpp
                            ftc_generated::${name})
 endforeach()
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-             ${PROJECT_SOURCE_DIR}/generated/manifest.txt)
 
 # generated/ is what the tool makes now, byte for byte.
 add_test(NAME codegen_generated_up_to_date
