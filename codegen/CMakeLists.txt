@@ -23,7 +23,7 @@ set_target_properties(ftccodegen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_B
 # Rewrites generated/*.hpp from generated/manifest.txt (review the diff, then commit).
 add_custom_target(regenerate_generated_headers
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:ftccodegen> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-          -DMODE=update -P ${CMAKE_CURRENT_SOURCE_DIR}/generated_headers.cmake
+          -DMODE=update -P ${PROJECT_SOURCE_DIR}/cmake/generated_headers.cmake
   DEPENDS ftccodegen
   COMMENT "Regenerating generated/*.hpp"
   VERBATIM)

@@ -19,12 +19,12 @@ foreach(config ${ftc_cli_generated_CONFIG_NAMES})
     continue()
   endif()
   add_test(NAME generated_${config}_up_to_date
-           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftcsynth>
+           COMMAND ${CMAKE_COMMAND} -DMODE=config -DEXE=$<TARGET_FILE:ftcsynth>
                    -DCONFIG=${config_file}
                    -DEXPECTED=${header}
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated_check/${config}
                    -DTHREADS=2
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake)
+                   -P ${PROJECT_SOURCE_DIR}/cmake/generated_headers.cmake)
   set_tests_properties(generated_${config}_up_to_date PROPERTIES TIMEOUT 600
                        FIXTURES_SETUP generated_${config}_run)
   # Determinism (docs/decisions.md): a second run with one thread gives the same header and
@@ -36,12 +36,12 @@ foreach(config ${ftc_cli_generated_CONFIG_NAMES})
     continue()
   endif()
   add_test(NAME generated_${config}_deterministic
-           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:ftcsynth>
+           COMMAND ${CMAKE_COMMAND} -DMODE=deterministic -DEXE=$<TARGET_FILE:ftcsynth>
                    -DCONFIG=${config_file}
                    -DFIRST=${CMAKE_CURRENT_BINARY_DIR}/generated_check/${config}
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated_check/${config}_threads1
                    -DTHREADS=1
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_deterministic.cmake)
+                   -P ${PROJECT_SOURCE_DIR}/cmake/generated_headers.cmake)
   set_tests_properties(generated_${config}_deterministic PROPERTIES TIMEOUT 600
                        FIXTURES_REQUIRED generated_${config}_run)
 endforeach()

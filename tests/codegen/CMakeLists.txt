@@ -49,7 +49,7 @@ endforeach()
 add_test(NAME codegen_generated_up_to_date
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:ftccodegen> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DMODE=check -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/generated_check
-          -P ${PROJECT_SOURCE_DIR}/codegen/generated_headers.cmake)
+          -P ${PROJECT_SOURCE_DIR}/cmake/generated_headers.cmake)
 set_tests_properties(codegen_generated_up_to_date PROPERTIES LABELS codegen)
 
 # The tool's bad-input contract: exit 2 and one line naming file, line and key.
