@@ -48,6 +48,12 @@ target_compile_options(ftc_warnings INTERFACE -Wall -Wextra -Wpedantic)
 # ftc_add_library, ftc_add_test.
 include(cmake/ftc_helpers.cmake)
 
+# The version, one macro: FTC_VERSION in "ftc_version.h" (link ftc::version), from project().
+configure_file(cmake/ftc_version.h.in ${PROJECT_BINARY_DIR}/include/ftc_version.h @ONLY)
+add_library(ftc_version INTERFACE)
+add_library(ftc::version ALIAS ftc_version)
+target_include_directories(ftc_version INTERFACE ${PROJECT_BINARY_DIR}/include)
+
 add_subdirectory(runtime)
 add_subdirectory(synth)
 add_subdirectory(codegen)

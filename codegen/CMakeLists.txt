@@ -16,8 +16,7 @@ ftc_add_library(codegen_files generate_from_files.cc)
 target_link_libraries(ftc_codegen_files PUBLIC ftc::codegen ftc::airframe_file ftc::config)
 
 add_executable(ftccodegen ftccodegen_main.cc)
-target_link_libraries(ftccodegen PRIVATE ftc::codegen_files CLI11::CLI11 ftc_warnings)
-target_compile_definitions(ftccodegen PRIVATE FTC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(ftccodegen PRIVATE ftc::codegen_files ftc::version CLI11::CLI11 ftc_warnings)
 set_target_properties(ftccodegen PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # Rewrites generated/*.hpp from generated/manifest.txt (review the diff, then commit).

@@ -13,13 +13,11 @@
 #include <string>
 #include <system_error>
 
+#include "ftc_version.h"
 #include "synth/io/atomic_write.h"
 #include "codegen/generate_from_files.h"
 #include "synth/io/input_error.h"
 
-#ifndef FTC_VERSION
-#define FTC_VERSION "0.0.0"
-#endif
 
 namespace {
 constexpr int kExitBadInput = 2;

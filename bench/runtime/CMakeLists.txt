@@ -3,5 +3,4 @@
 add_executable(bench_runtime runtime_bench.cc)
 target_link_libraries(bench_runtime PRIVATE ftc::runtime benchmark::benchmark)
 target_include_directories(bench_runtime PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)
-target_compile_options(bench_runtime PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra -Werror
-                       -Wshadow -Wdouble-promotion)
+target_compile_options(bench_runtime PRIVATE ${FTC_RUNTIME_STRICT_FLAGS})

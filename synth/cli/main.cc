@@ -8,15 +8,13 @@
 #include <exception>
 #include <string>
 
+#include "ftc_version.h"
 #include "synth/cli/evaluate_command.h"
 #include "synth/cli/lti_command.h"
 #include "synth/cli/sof_command.h"
 #include "synth/cli/synthesize_command.h"
 #include "synth/io/input_error.h"
 
-#ifndef FTC_VERSION
-#define FTC_VERSION "0.0.0"
-#endif
 
 namespace {
 constexpr int kExitBadInput = 2;

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "ftc_version.h"
 #include "synth/io/atomic_write.h"
 #include "codegen/codegen_input.h"
 #include "codegen/generate_header.h"
@@ -183,7 +184,7 @@ EmitOutcome EmitDesignOutputs(const config::DesignConfig& config,
   if (!config.header_path.empty()) {
     try {
       header = codegen::GenerateHeader(config.name, "", config.gravity, config.airframe, schedule,
-                                       FTC_VERSION_STRING);
+                                       FTC_VERSION);
     } catch (const std::invalid_argument& ex) {
       // The inputs were checked up front, so this is the design failing a check of the
       // generator (e.g. the MRAC reference model A - B Upsilon_0 K_0 not Hurwitz): a failure.
@@ -196,7 +197,7 @@ EmitOutcome EmitDesignOutputs(const config::DesignConfig& config,
     try {
       out.flights = VerifyInFlight(
           codegen::MakeCodegenInput(config.name, "ftc_generated::" + config.name,
-                                    FTC_VERSION_STRING, "", config.gravity, schedule,
+                                    FTC_VERSION, "", config.gravity, schedule,
                                     config.airframe),
           config.flight_reference);
     } catch (const std::invalid_argument& ex) {
@@ -213,7 +214,7 @@ EmitOutcome EmitDesignOutputs(const config::DesignConfig& config,
       try {
         out.corner_flights = VerifyAtCorners(
             codegen::MakeCodegenInput(config.name, "ftc_generated::" + config.name,
-                                      FTC_VERSION_STRING, "", config.gravity, schedule,
+                                      FTC_VERSION, "", config.gravity, schedule,
                                       config.airframe),
             out.flights->reference, corners);
       } catch (const std::invalid_argument& ex) {

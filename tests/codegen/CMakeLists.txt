@@ -12,9 +12,9 @@ ftc_add_test(codegen_generated_runtime_test SOURCES generated_runtime_test.cc
 target_include_directories(codegen_generated_runtime_test PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Each header compiled ALONE (a TU that includes only it) with the strictest flags an embedded
-# target would use, and once with the runtime's AirframeContract static_assert.
-set(FTC_GENERATED_STRICT_FLAGS -std=c++17 -Wall -Wextra -Werror -pedantic -fno-exceptions
-    -fno-rtti -Wshadow -Wdouble-promotion -Wconversion)
+# target would use (C++17 and FTC_RUNTIME_STRICT_FLAGS, runtime/CMakeLists.txt), and once with
+# the runtime's AirframeContract static_assert.
+set(FTC_GENERATED_STRICT_FLAGS -std=c++17 ${FTC_RUNTIME_STRICT_FLAGS})
 function(ftc_header_compile_tests label header namespace)
   set(alone ${CMAKE_CURRENT_BINARY_DIR}/compile_${label}_alone.cc)
   set(contract ${CMAKE_CURRENT_BINARY_DIR}/compile_${label}_contract.cc)

@@ -1,14 +1,13 @@
-# Runtime tests. Built strictly, as an embedded target would be: no exceptions, no RTTI, every
-# warning an error (GoogleTest detects -fno-exceptions and sets GTEST_HAS_EXCEPTIONS=0 itself).
-set(FTC_RT_STRICT_FLAGS -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Werror -Wshadow
-    -Wdouble-promotion -Wconversion -Wno-sign-conversion)
+# Runtime tests. Built strictly, as an embedded target would be: FTC_RUNTIME_STRICT_FLAGS
+# (runtime/CMakeLists.txt: no exceptions, no RTTI, every warning an error; GoogleTest detects
+# -fno-exceptions and sets GTEST_HAS_EXCEPTIONS=0 itself).
 
 function(ftc_runtime_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ftc::runtime GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                              ${PROJECT_SOURCE_DIR}/runtime/examples/hover_fault)
-  target_compile_options(${name} PRIVATE ${FTC_RT_STRICT_FLAGS})
+  target_compile_options(${name} PRIVATE ${FTC_RUNTIME_STRICT_FLAGS})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS runtime)
 endfunction()
 

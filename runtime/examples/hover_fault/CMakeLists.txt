@@ -16,5 +16,5 @@ add_executable(hover_fault main.cc)
 target_link_libraries(hover_fault PRIVATE ftc::runtime)
 target_compile_definitions(hover_fault PRIVATE
   FTC_AIRFRAME_HEADER="${FTC_AIRFRAME_HEADER}" FTC_AIRFRAME_NAMESPACE=${FTC_AIRFRAME_NAMESPACE})
-target_compile_options(hover_fault PRIVATE
-  -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic -Werror -Wshadow -Wdouble-promotion)
+# Built as the runtime is tested: FTC_RUNTIME_STRICT_FLAGS comes with find_package(ftc_runtime).
+target_compile_options(hover_fault PRIVATE ${FTC_RUNTIME_STRICT_FLAGS})
