@@ -5,6 +5,7 @@
 #include "codegen/generate_header.h"
 #include "synth/config/airframe_file.h"
 #include "synth/config/gains_file.h"
+#include "synth/io/cpp_identifier.h"
 #include "synth/io/input_error.h"
 #include "synth/io/yaml_node.h"
 
@@ -12,9 +13,16 @@ namespace ftc::codegen {
 
 std::string GenerateHeaderFromFiles(const FileCodegenRequest& r) {
   // The name becomes kName and, by default, a namespace: a C++ identifier.
-  if (!IsIdentifier(r.name)) {
+  if (const std::string why = io::CppIdentifierProblem(r.name); !why.empty()) {
     throw io::InputError("<command line>", 0, "--name", r.name,
-                         "expected a C++ identifier (letters, digits, '_'), e.g. paper_hexa");
+                         "expected a C++ identifier (letters, digits, '_'), e.g. paper_hexa: " +
+                             why);
+  }
+  if (!r.namespace_name.empty()) {
+    if (const std::string why = io::CppNamespaceProblem(r.namespace_name); !why.empty()) {
+      throw io::InputError("<command line>", 0, "--namespace", r.namespace_name,
+                           "expected a C++ namespace name (a::b): " + why);
+    }
   }
   const airframe::Airframe airframe = config::LoadAirframeFile(r.airframe_path);
   config::CheckAirframeHover(io::Node::LoadFile(r.airframe_path)["airframe"], airframe,

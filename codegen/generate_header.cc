@@ -7,16 +7,6 @@
 
 namespace ftc::codegen {
 
-bool IsIdentifier(const std::string& s) {
-  if (s.empty() || (s[0] >= '0' && s[0] <= '9')) return false;
-  for (char c : s) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '_';
-    if (!ok) return false;
-  }
-  return true;
-}
-
 std::string GenerateHeader(const std::string& name, const std::string& namespace_name,
                            double gravity, const airframe::Airframe& airframe,
                            control::GainSchedule gains, const std::string& tool_version) {

@@ -12,9 +12,6 @@
 
 namespace ftc::codegen {
 
-// True for a C++ identifier (letters, digits, '_', not starting with a digit).
-bool IsIdentifier(const std::string& s);
-
 std::string GenerateHeader(const std::string& name, const std::string& namespace_name,
                            double gravity, const airframe::Airframe& airframe,
                            control::GainSchedule gains, const std::string& tool_version);

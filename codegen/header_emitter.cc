@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "codegen/cpp_literal.h"
+#include "synth/io/cpp_identifier.h"
 #include "synth/io/json.h"
 
 namespace ftc::codegen {
@@ -14,15 +15,10 @@ namespace {
   throw std::invalid_argument("codegen: " + what);
 }
 
-bool IsIdentifier(const std::string& s) {
-  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
-  for (char c : s) {
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
-  }
-  return s.rfind("__", 0) != 0;
-}
-
 std::vector<std::string> SplitNamespace(const std::string& ns) {
+  if (const std::string why = io::CppNamespaceProblem(ns); !why.empty()) {
+    Bad("namespace '" + ns + "' is not a C++ namespace name: " + why);
+  }
   std::vector<std::string> parts;
   std::size_t start = 0;
   while (true) {
@@ -30,9 +26,6 @@ std::vector<std::string> SplitNamespace(const std::string& ns) {
     parts.push_back(ns.substr(start, pos == std::string::npos ? std::string::npos : pos - start));
     if (pos == std::string::npos) break;
     start = pos + 2;
-  }
-  for (const auto& p : parts) {
-    if (!IsIdentifier(p)) Bad("namespace '" + ns + "' is not a C++ namespace name");
   }
   return parts;
 }

@@ -11,6 +11,7 @@
 
 #include "ftc_version.h"
 #include "synth/io/atomic_write.h"
+#include "synth/io/cpp_identifier.h"
 #include "codegen/codegen_input.h"
 #include "codegen/generate_header.h"
 #include "synth/config/design_config.h"
@@ -268,9 +269,9 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o, const design:
     throw io::InputError(config.file, 1, "airframe", "",
                          "output.header needs an airframe (missing key)");
   }
-  if (!codegen::IsIdentifier(config.name)) {
+  if (const std::string why = io::CppIdentifierProblem(config.name); !why.empty()) {
     throw io::InputError(config.file, 1, "name", config.name,
-                         "expected a C++ identifier (it names the header's namespace)");
+                         "expected a C++ identifier: " + why + " (it names the header's namespace)");
   }
   // The header (with its MRAC model) needs every loop: checked now, not after the synthesis.
   if (!config.header_path.empty()) {

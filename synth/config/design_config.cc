@@ -7,6 +7,7 @@
 
 #include "synth/config/airframe_file.h"
 #include "synth/config/gains_file.h"
+#include "synth/io/cpp_identifier.h"
 #include "synth/io/input_error.h"
 #include "synth/lti/pole_placement.h"
 
@@ -53,17 +54,6 @@ std::vector<double> GammaList(const io::Node& n, bool allow_one) {
     g.push_back(v);
   }
   return g;
-}
-
-// [A-Za-z_][A-Za-z0-9_]* (codegen::IsIdentifier's rule; config does not link codegen).
-bool IsCppIdentifier(const std::string& s) {
-  if (s.empty() || (s[0] >= '0' && s[0] <= '9')) return false;
-  for (char ch : s) {
-    const bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
-                    (ch >= '0' && ch <= '9') || ch == '_';
-    if (!ok) return false;
-  }
-  return true;
 }
 
 std::complex<double> Pole(const io::Node& n) {
@@ -325,9 +315,9 @@ DesignConfig ParseDesignConfig(const io::Node& root) {
     if (o->Has("report")) c.report_path = resolve("report");
     if (o->Has("header")) {
       // What the header generator needs, checked here so that the error names the key.
-      if (!IsCppIdentifier(c.name)) {
-        root["name"].Fail("expected a C++ identifier (with output.header it names the "
-                          "header's namespace ftc_generated::NAME)");
+      if (const std::string why = io::CppIdentifierProblem(c.name); !why.empty()) {
+        root["name"].Fail("expected a C++ identifier: " + why + " (with output.header it names "
+                          "the header's namespace ftc_generated::NAME)");
       }
       if (!c.has_airframe) (*o)["header"].Fail("a header needs an airframe: add the key 'airframe'");
       CheckAirframeForHeader(root["airframe"], c.airframe);

@@ -47,7 +47,8 @@
 // (gamma = 1 is a total loss of the loop's effectiveness), table gammas in [0, 1]; fixed gains
 // and start values |K| <= kMaxGainMagnitude (gains_file.h); nominal poles stable with |p| in
 // [1e-6, 1e4] rad/s. The requirements and airframe files are checked by their own readers and
-// their errors name those files. With output.header: name must be a C++ identifier, an
+// their errors name those files. With output.header: name must be a C++ identifier
+// (io::CppIdentifierProblem: no keyword, no reserved name such as __x or _X), an
 // airframe is needed and its inertia must be diagonal (the runtime's kInertia[3]); output
 // paths must not name a folder, and report must not be the header's path.
 // Uncertainty (synth/design/robust.h): each range [lower, upper] holds relative factors with

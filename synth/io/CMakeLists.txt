@@ -5,5 +5,6 @@ ftc_add_library(io
   json.cc
   system_file.cc
   atomic_write.cc
+  cpp_identifier.cc
 )
 target_link_libraries(ftc_io PUBLIC ftc::lti yaml-cpp Eigen3::Eigen)

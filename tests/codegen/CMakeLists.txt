@@ -84,6 +84,13 @@ ftc_tool_exit_test(not_an_airframe "^ftccodegen: error: .*paper_gains.yaml:[0-9]
 ftc_tool_exit_test(missing_option "^ftccodegen: error: --airframe is required" ${gains} ${out})
 ftc_tool_exit_test(bad_name "^ftccodegen: error: <command line>: --name: expected a C[+][+] identifier"
   --airframe ${PROJECT_SOURCE_DIR}/models/airframes/quad_x.yaml ${gains} --name "a b" --out t.hpp)
+ftc_tool_exit_test(reserved_name
+  "^ftccodegen: error: <command line>: --name: expected a C[+][+] identifier .*: reserved"
+  --airframe ${PROJECT_SOURCE_DIR}/models/airframes/quad_x.yaml ${gains} --name __x --out t.hpp)
+ftc_tool_exit_test(bad_namespace
+  "^ftccodegen: error: <command line>: --namespace: expected a C[+][+] namespace name .*'int' a C[+][+] keyword"
+  --airframe ${PROJECT_SOURCE_DIR}/models/airframes/quad_x.yaml ${gains} --name t
+  --namespace ftc_generated::int --out t.hpp)
 ftc_tool_exit_test(bad_out "^ftccodegen: error: cannot write"
   --airframe ${PROJECT_SOURCE_DIR}/models/airframes/quad_x.yaml ${gains}
   --name t --out ${CMAKE_CURRENT_BINARY_DIR}/no/such/dir/t.hpp)

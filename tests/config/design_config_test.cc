@@ -117,6 +117,30 @@ TEST(DesignConfig, BadUncertainty) {
             "c.yaml:6: uncertainty: expected at least one uncertain parameter (value: '{search: {rounds: 2}}')");
 }
 
+// A design's name is checked as a C++ identifier when the config is read (with output.header
+// it is the header's namespace), so a reserved name or a keyword is a file:line: key error
+// before any synthesis.
+TEST(DesignConfig, HeaderNameMustBeAValidIdentifier) {
+  const auto config = [](const std::string& name) {
+    return "name: " + name + "\nrequirements: req.yaml\nairframe: " + kRoot +
+           "/models/airframes/quad_x.yaml\noutput: {header: out/x.hpp}\n"
+           "design_gammas: [0, 0.4]\nloops:\n  - {name: z, degree: 1}\n";
+  };
+  const std::string tail = " (with output.header it names the header's namespace "
+                           "ftc_generated::NAME)";
+  EXPECT_EQ(LoadError(config("__x")), "c.yaml:1: name: expected a C++ identifier: reserved "
+                                      "(contains \"__\")" + tail + " (value: '__x')");
+  EXPECT_EQ(LoadError(config("_X")), "c.yaml:1: name: expected a C++ identifier: reserved "
+                                     "(starts with '_' and an upper-case letter)" + tail +
+                                     " (value: '_X')");
+  EXPECT_EQ(LoadError(config("int")),
+            "c.yaml:1: name: expected a C++ identifier: a C++ keyword" + tail + " (value: 'int')");
+  EXPECT_EQ(LoadError(config("2hexa")), "c.yaml:1: name: expected a C++ identifier: starts with "
+                                        "a digit" + tail + " (value: '2hexa')");
+  EXPECT_EQ(LoadError(config("\"\"")),
+            "c.yaml:1: name: expected a C++ identifier: empty" + tail + " (value: '')");
+}
+
 TEST(DesignConfig, BadInputs) {
   EXPECT_EQ(LoadError(std::string(kHead) + "design_gammas: [0, 1]\nloops:\n  - {name: z, degree: 1}\n"),
             "c.yaml:3: design_gammas[1]: gamma must be in [0, 1) (value: '1')");
