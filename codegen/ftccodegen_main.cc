@@ -1,7 +1,7 @@
 // ftccodegen: airframe file + gains file -> generated airframe header. Parses arguments and
-// calls the library (generate_from_files.h, atomic_write.h). Exit status: 0 success, 2 bad
-// input (command line, file, value, or an --out path that cannot be written), reported as one
-// line on stderr; 3 an internal error.
+// calls the library (generate_from_files.h, atomic_write.h). Exit status
+// (synth/io/exit_codes.h): 0 success, 2 bad input (command line, file, value, or an --out path
+// that cannot be written), reported as one line on stderr; 3 an internal error.
 //
 //   ftccodegen --airframe models/airframes/firefly_npnpnp.yaml
 //              --gains models/paper_gains.yaml --name paper_hexa --out generated/paper_hexa.hpp
@@ -16,12 +16,13 @@
 #include "ftc_version.h"
 #include "synth/io/atomic_write.h"
 #include "codegen/generate_from_files.h"
+#include "synth/io/exit_codes.h"
 #include "synth/io/input_error.h"
 
-
 namespace {
-constexpr int kExitBadInput = 2;
-constexpr int kExitInternal = 3;
+using ftc::io::kExitBadInput;
+using ftc::io::kExitInternal;
+using ftc::io::kExitSuccess;
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
   try {
     const std::string text = ftc::codegen::GenerateHeaderFromFiles(req);
     ftc::io::WriteFileAtomically(out, text);
-    return 0;
+    return kExitSuccess;
   } catch (const ftc::io::InputError& e) {
     std::fprintf(stderr, "ftccodegen: error: %s\n", e.what());
     return kExitBadInput;

@@ -13,6 +13,7 @@
 
 #include "sim/airframes.h"
 #include "synth/io/input_error.h"
+#include "synth/io/number_text.h"
 
 namespace ftc::sim {
 
@@ -50,9 +51,7 @@ SplitMix64 RunGenerator(std::uint64_t seed, int run) {
 }
 
 [[noreturn]] void Bad(const std::string& field, double value, const std::string& why) {
-  char v[32];
-  std::snprintf(v, sizeof v, "%g", value);
-  throw std::invalid_argument("campaign: " + field + " = " + v + ": " + why);
+  throw std::invalid_argument("campaign: " + field + " = " + io::NumberText(value) + ": " + why);
 }
 
 double Median(const std::vector<double>& sorted) {
@@ -85,9 +84,8 @@ void ValidateCampaign(const CampaignSpec& s, int num_rotors, double duration_s) 
   if (!(s.onset_min_s >= 0.0)) Bad("onset_min_s", s.onset_min_s, "must be >= 0");
   if (!(s.onset_max_s >= s.onset_min_s)) Bad("onset_max_s", s.onset_max_s, "below onset_min_s");
   if (!(s.onset_max_s < duration_s)) {
-    char d[32];
-    std::snprintf(d, sizeof d, "%g", duration_s);
-    Bad("onset_max_s", s.onset_max_s, std::string("not before the end of the run (duration ") + d + " s)");
+    Bad("onset_max_s", s.onset_max_s,
+        "not before the end of the run (duration " + io::NumberText(duration_s) + " s)");
   }
   if (!(s.ramp_probability >= 0.0 && s.ramp_probability <= 1.0))
     Bad("ramp_probability", s.ramp_probability, "must be in [0, 1]");

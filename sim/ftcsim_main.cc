@@ -1,8 +1,8 @@
 // ftcsim: runs one simulation scenario (sim/scenarios/*.yaml) and prints its metrics. Parses
-// arguments and calls the library (sim/run.h, sim/run_plots.h). Exit status: 0 the run was
-// simulated (whatever its verdict), 2 bad input (command line, scenario file, or an --out
-// directory that cannot be created or written: checked before simulating, nothing written),
-// reported as one line on stderr; 3 an internal error.
+// arguments and calls the library (sim/run.h, sim/run_plots.h). Exit status
+// (synth/io/exit_codes.h): 0 the run was simulated (whatever its verdict), 2 bad input (command
+// line, scenario file, or an --out directory that cannot be created or written: checked before
+// simulating, nothing written), reported as one line on stderr; 3 an internal error.
 //
 //   ftcsim --scenario sim/scenarios/case1.yaml [--controller nominal|ftc|ftc+mrac]
 //          [--out DIR [--no-plots]] [--json]
@@ -23,12 +23,14 @@
 #include "sim/run_plots.h"
 #include "sim/scenario.h"
 #include "synth/io/atomic_write.h"
+#include "synth/io/exit_codes.h"
 #include "synth/io/input_error.h"
 #include "synth/report/plot_writer.h"
 
 namespace {
-constexpr int kExitBadInput = 2;
-constexpr int kExitInternal = 3;
+using ftc::io::kExitBadInput;
+using ftc::io::kExitInternal;
+using ftc::io::kExitSuccess;
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -98,7 +100,7 @@ int main(int argc, char** argv) {
         std::printf("  plots: %s/%s_*.png and .svg (%zu figures)\n", out_dir.c_str(),
                     ftc::sim::RunStem(r).c_str(), plots);
     }
-    return 0;
+    return kExitSuccess;
   } catch (const ftc::io::InputError& e) {
     std::fprintf(stderr, "ftcsim: error: %s\n", e.what());
     return kExitBadInput;

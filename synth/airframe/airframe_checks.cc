@@ -6,15 +6,13 @@
 
 #include "synth/airframe/control_allocation.h"
 #include "synth/airframe/pseudo_inverse.h"
+#include "synth/io/number_text.h"
 
 namespace ftc::airframe {
 namespace {
 
-std::string Num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
+// Numbers in user messages: io::NumberText (synth/io/number_text.h, printf's %g).
+std::string Num(double x) { return io::NumberText(x); }
 
 bool Finite(double x) { return std::isfinite(x); }
 

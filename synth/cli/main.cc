@@ -1,6 +1,6 @@
 // ftcsynth: the command-line front end. Parses arguments and calls the libraries; all work
-// happens in synth/. Exit status: 0 success, 1 synthesis failed its goals or stability,
-// 2 bad input (file, value or command line).
+// happens in synth/. Exit status (synth/io/exit_codes.h): 0 success, 1 synthesis failed its
+// goals or stability, 2 bad input (file, value or command line), 3 an internal error.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -13,12 +13,13 @@
 #include "synth/cli/lti_command.h"
 #include "synth/cli/sof_command.h"
 #include "synth/cli/synthesize_command.h"
+#include "synth/io/exit_codes.h"
 #include "synth/io/input_error.h"
 
-
-namespace {
-constexpr int kExitBadInput = 2;
-}
+using ftc::io::kExitBadInput;
+using ftc::io::kExitFailed;
+using ftc::io::kExitInternal;
+using ftc::io::kExitSuccess;
 
 int main(int argc, char** argv) {
   CLI::App app{"ftcsynth: structured H-infinity synthesis of fault-tolerant multicopter control"};
@@ -101,32 +102,32 @@ int main(int argc, char** argv) {
   try {
     if (lti->parsed()) {
       std::fputs(ftc::cli::RunLtiCommand(system_path, json).c_str(), stdout);
-      return 0;
+      return kExitSuccess;
     }
     if (sof_cmd->parsed()) {
       sof.quiet = sof_quiet;
       const ftc::cli::SofOutcome r = ftc::cli::RunSofCommand(sof);
       std::fputs(r.text.c_str(), stdout);
-      return 0;
+      return kExitSuccess;
     }
     if (evaluate->parsed()) {
       std::fputs(ftc::cli::RunEvaluateCommand(config_path, gains_path, json, evaluate_report).c_str(), stdout);
-      return 0;
+      return kExitSuccess;
     }
     if (!synth.config_path.empty()) {
       synth.json = synth_json;
       const ftc::cli::SynthesizeOutcome r = ftc::cli::RunSynthesizeCommand(synth);
       std::fputs(r.text.c_str(), stdout);
       if (!r.feasible) std::fprintf(stderr, "ftcsynth: %s\n", r.failure.c_str());
-      return r.feasible ? 0 : 1;
+      return r.feasible ? kExitSuccess : kExitFailed;
     }
     std::fputs(app.help().c_str(), stdout);
-    return 0;
+    return kExitSuccess;
   } catch (const ftc::io::InputError& e) {
     std::fprintf(stderr, "ftcsynth: error: %s\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ftcsynth: internal error: %s\n", e.what());
-    return 3;
+    return kExitInternal;
   }
 }

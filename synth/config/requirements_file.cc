@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "synth/io/input_error.h"
+#include "synth/io/number_text.h"
 #include "synth/lti/margins.h"
 #include "synth/multicopter/loop_model.h"
 
@@ -104,11 +105,8 @@ constexpr double kMinTime = 1e-3, kMaxTime = 1e4;      // response time, s
 constexpr double kMinRatio = 1e-12;                    // dc_error, peak_error
 constexpr double kMaxRatio = 1e6;                      // peak_error
 
-std::string Num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
+// Numbers in user messages: io::NumberText (synth/io/number_text.h, printf's %g).
+std::string Num(double x) { return io::NumberText(x); }
 
 // A number in [lo, hi], else an error at `n` naming the range.
 double InRange(const io::Node& n, double lo, double hi, const char* unit) {

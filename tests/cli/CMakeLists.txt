@@ -62,3 +62,9 @@ ftc_add_test(cli_flight_verification_test SOURCES flight_verification_test.cc LI
 ftc_add_test(cli_sof_test SOURCES sof_cli_test.cc LIBS ftc::benchmark ftc::lti ftc::io)
 target_compile_definitions(cli_sof_test PRIVATE FTCSYNTH_EXE="$<TARGET_FILE:ftcsynth>")
 add_dependencies(cli_sof_test ftcsynth)
+
+# The exit status list (synth/io/exit_codes.h) pinned, and given alike by the three programs.
+ftc_add_test(cli_exit_codes_test SOURCES exit_codes_test.cc LIBS ftc::io)
+target_compile_definitions(cli_exit_codes_test PRIVATE FTCSYNTH_EXE="$<TARGET_FILE:ftcsynth>"
+                           FTCCODEGEN_EXE="$<TARGET_FILE:ftccodegen>" FTCSIM_EXE="$<TARGET_FILE:ftcsim>")
+add_dependencies(cli_exit_codes_test ftcsynth ftccodegen ftcsim)

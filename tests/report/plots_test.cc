@@ -18,6 +18,7 @@
 #include "synth/goals/goal_plant.h"
 #include "synth/io/input_error.h"
 #include "synth/lti/poles.h"
+#include "tests/cli/run_command.h"
 
 namespace ftc::report {
 namespace {
@@ -196,8 +197,7 @@ TEST(PlotWriter, AutoRange) {
 }
 
 int RunFtcsynth(const std::string& args) {
-  const int status = std::system((std::string(FTCSYNTH_EXE) + " " + args + " >/dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return ftc::testing::RunCommand(std::string(FTCSYNTH_EXE) + " " + args).status;
 }
 
 TEST(ReportCli, EvaluateWritesPlotsAndAnUnwritableFolderExitsTwo) {

@@ -13,30 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "tests/cli/run_command.h"
+
 namespace {
 
-struct Out {
-  int status;
-  std::string out, err;
-};
+using Out = ftc::testing::CommandResult;
 
 Out RunCli(const std::string& args) {
-  // Per-process names: ctest runs the tests of this file in parallel processes.
-  const std::string dir = testing::TempDir();
-  const std::string tag = std::to_string(::getpid());
-  const std::string o = dir + "/ftcsim_out_" + tag + ".txt", e = dir + "/ftcsim_err_" + tag + ".txt";
-  const std::string cmd = std::string(FTCSIM_EXE) + " " + args + " >" + o + " 2>" + e;
-  const int rc = std::system(cmd.c_str());
-  auto slurp = [](const std::string& p) {
-    std::ifstream f(p);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-  };
-  Out r{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(o), slurp(e)};
-  std::filesystem::remove(o);
-  std::filesystem::remove(e);
-  return r;
+  return ftc::testing::RunCommand(std::string(FTCSIM_EXE) + " " + args);
 }
 
 const std::string kCase1 = std::string(FTC_SOURCE_DIR) + "/sim/scenarios/case1.yaml";
