@@ -21,7 +21,6 @@
 
 namespace {
 using ftc::io::kExitBadInput;
-using ftc::io::kExitInternal;
 using ftc::io::kExitSuccess;
 }  // namespace
 
@@ -54,14 +53,9 @@ int main(int argc, char** argv) {
     const std::string text = ftc::codegen::GenerateHeaderFromFiles(req);
     ftc::io::WriteFileAtomically(out, text);
     return kExitSuccess;
-  } catch (const ftc::io::InputError& e) {
-    std::fprintf(stderr, "ftccodegen: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::system_error& e) {
-    std::fprintf(stderr, "ftccodegen: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ftccodegen: internal error: %s\n", e.what());
-    return kExitInternal;
+  } catch (...) {
+    const ftc::io::ErrorReport r = ftc::io::ReportException("ftccodegen", std::current_exception());
+    std::fprintf(stderr, "%s\n", r.line.c_str());
+    return r.status;
   }
 }

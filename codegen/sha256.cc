@@ -1,7 +1,8 @@
 #include "codegen/sha256.h"
 
-#include <cassert>
 #include <cstring>
+
+#include "synth/base/check.h"
 
 namespace ftc::codegen {
 namespace {
@@ -72,7 +73,7 @@ void Sha256::Compress(const std::uint8_t* block) {
 }
 
 void Sha256::Update(std::string_view data) {
-  assert(!finished_);
+  FTC_CHECK(!finished_);
   length_ += data.size();
   const auto* p = reinterpret_cast<const std::uint8_t*>(data.data());
   std::size_t n = data.size();
@@ -90,7 +91,7 @@ void Sha256::Update(std::string_view data) {
 }
 
 std::array<std::uint8_t, 32> Sha256::Finish() {
-  assert(!finished_);
+  FTC_CHECK(!finished_);
   // 5.1.1 padding: a 1 bit, zeros to 448 mod 512 bits, the 64-bit big-endian bit length.
   const std::uint64_t bits = length_ * 8;
   buffer_[buffered_++] = 0x80;

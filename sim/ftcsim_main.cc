@@ -29,7 +29,6 @@
 
 namespace {
 using ftc::io::kExitBadInput;
-using ftc::io::kExitInternal;
 using ftc::io::kExitSuccess;
 }  // namespace
 
@@ -101,14 +100,9 @@ int main(int argc, char** argv) {
                     ftc::sim::RunStem(r).c_str(), plots);
     }
     return kExitSuccess;
-  } catch (const ftc::io::InputError& e) {
-    std::fprintf(stderr, "ftcsim: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::system_error& e) {
-    std::fprintf(stderr, "ftcsim: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ftcsim: internal error: %s\n", e.what());
-    return kExitInternal;
+  } catch (...) {
+    const ftc::io::ErrorReport r = ftc::io::ReportException("ftcsim", std::current_exception());
+    std::fprintf(stderr, "%s\n", r.line.c_str());
+    return r.status;
   }
 }

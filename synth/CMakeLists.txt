@@ -1,4 +1,5 @@
 # synth/: the synthesis side. Layers, bottom to top (no arrow runs back up):
+#   base/ FTC_CHECK (check.h): header-only, standard library only, usable by every layer
 #   lti/  state space, interconnection, frequency response, exact norms, Lyapunov,
 #         pole placement, step response, margins
 #   io/          user-input errors with file and line, YAML/JSON reading, JSON writer

@@ -1,6 +1,7 @@
 // ftcsynth: the command-line front end. Parses arguments and calls the libraries; all work
 // happens in synth/. Exit status (synth/io/exit_codes.h): 0 success, 1 synthesis failed its
-// goals or stability, 2 bad input (file, value or command line), 3 an internal error.
+// goals or stability or a numerical method failed on the user's model, 2 bad input (file, value
+// or command line), 3 an internal error.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -18,7 +19,6 @@
 
 using ftc::io::kExitBadInput;
 using ftc::io::kExitFailed;
-using ftc::io::kExitInternal;
 using ftc::io::kExitSuccess;
 
 int main(int argc, char** argv) {
@@ -123,11 +123,9 @@ int main(int argc, char** argv) {
     }
     std::fputs(app.help().c_str(), stdout);
     return kExitSuccess;
-  } catch (const ftc::io::InputError& e) {
-    std::fprintf(stderr, "ftcsynth: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ftcsynth: internal error: %s\n", e.what());
-    return kExitInternal;
+  } catch (...) {
+    const ftc::io::ErrorReport r = ftc::io::ReportException("ftcsynth", std::current_exception());
+    std::fprintf(stderr, "%s\n", r.line.c_str());
+    return r.status;
   }
 }

@@ -1,11 +1,11 @@
 #include "synth/control/gain_schedule.h"
 
-#include <cassert>
+#include "synth/base/check.h"
 
 namespace ftc::control {
 
 Eigen::RowVectorXd LoopGains::Evaluate(double gamma) const {
-  assert(!coefficients.empty());
+  FTC_CHECK(!coefficients.empty());
   Eigen::RowVectorXd k = coefficients.back();
   for (int j = degree() - 1; j >= 0; --j) k = k * gamma + coefficients[static_cast<std::size_t>(j)];
   return k;

@@ -1,21 +1,22 @@
 #include "synth/control/gain_surface.h"
 
-#include <cassert>
 #include <stdexcept>
+
+#include "synth/base/check.h"
 
 namespace ftc::control {
 
 Eigen::MatrixXd AffineGain::Evaluate(const Eigen::VectorXd& x) const {
   Eigen::MatrixXd K = K0;
   for (const Term& t : terms) {
-    assert(t.param >= 0 && t.param < x.size());
+    FTC_CHECK(t.param >= 0 && t.param < x.size());
     K(t.row, t.col) += t.coeff * x[t.param];
   }
   return K;
 }
 
 void AffineGain::AccumulateGradient(const Eigen::MatrixXd& dfdK, Eigen::VectorXd& grad) const {
-  assert(dfdK.rows() == K0.rows() && dfdK.cols() == K0.cols());
+  FTC_CHECK(dfdK.rows() == K0.rows() && dfdK.cols() == K0.cols());
   for (const Term& t : terms) grad[t.param] += t.coeff * dfdK(t.row, t.col);
 }
 

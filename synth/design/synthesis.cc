@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "synth/design/robust.h"
+#include "synth/lti/numerical_error.h"
 #include "synth/tuner/parallel_for.h"
 
 namespace ftc::design {
@@ -128,7 +129,8 @@ SynthesisResult Synthesize(const config::DesignConfig& config, const tuner::Tune
     ls.loop = loop.name;
     for (int round = 0;; ++round) {
       const auto tr = std::chrono::steady_clock::now();
-      ls.result = tune(problem, loop_options);
+      ls.result = lti::WithNumericalContext("loop " + loop.name,
+                                            [&] { return tune(problem, loop_options); });
       if (ls.result.x.size() != problem.num_params) {  // a failed optimiser may return nothing
         ls.result.feasible = false;
         ls.result.x = problem.initial;

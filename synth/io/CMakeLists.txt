@@ -6,5 +6,6 @@ ftc_add_library(io
   system_file.cc
   atomic_write.cc
   cpp_identifier.cc
+  exit_codes.cc
 )
 target_link_libraries(ftc_io PUBLIC ftc::lti yaml-cpp Eigen3::Eigen)

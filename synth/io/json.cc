@@ -1,9 +1,10 @@
 #include "synth/io/json.h"
 
-#include <cassert>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+
+#include "synth/base/check.h"
 
 namespace ftc::io {
 namespace {
@@ -43,13 +44,13 @@ std::string FormatDouble(double x) {
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
   char buf[64];
   const auto result = std::to_chars(buf, buf + sizeof buf, x);
-  assert(result.ec == std::errc());
+  FTC_CHECK(result.ec == std::errc());
   return std::string(buf, result.ptr);
 }
 
 Json& Json::operator[](const std::string& key) {
   auto* obj = std::get_if<Object>(&value_);
-  assert(obj != nullptr && "Json::operator[] on a non-object");
+  FTC_CHECK_MSG(obj != nullptr, "Json::operator[] on a non-object");
   for (auto& kv : *obj) {
     if (kv.first == key) return kv.second;
   }
@@ -59,7 +60,7 @@ Json& Json::operator[](const std::string& key) {
 
 void Json::push_back(Json v) {
   auto* arr = std::get_if<Array>(&value_);
-  assert(arr != nullptr && "Json::push_back on a non-array");
+  FTC_CHECK_MSG(arr != nullptr, "Json::push_back on a non-array");
   arr->push_back(std::move(v));
 }
 

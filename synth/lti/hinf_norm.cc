@@ -12,6 +12,7 @@
 #include <Eigen/Jacobi>
 
 #include "synth/lti/frequency_response.h"
+#include "synth/lti/numerical_error.h"
 
 namespace ftc::lti {
 namespace {
@@ -432,7 +433,7 @@ void HamiltonianEigenvaluesDense(const Eigen::MatrixXd& F, const Eigen::MatrixXd
   norm1 = H.cwiseAbs().colwise().sum().maxCoeff();
   schur.compute(H, /*computeU=*/false);
   if (schur.info() != Eigen::Success) {
-    throw std::runtime_error("HinfNorm: the QR algorithm for the Hamiltonian did not converge");
+    throw NumericalError("HinfNorm: the QR algorithm for the Hamiltonian did not converge");
   }
   SchurEigenvalues(schur.matrixT(), eig);
 }
@@ -507,7 +508,7 @@ void SquaredHamiltonianEigenvalues(const Eigen::MatrixXd& F, const LowRank& lr, 
   for (Eigen::Index j = 0; j < n; ++j)
     for (Eigen::Index i = j + 2; i < n; ++i) xh(i, j) = 0.0;  // rounding-level entries
   if (!hqr.Compute(xh, mu)) {
-    throw std::runtime_error("HinfNorm: the QR algorithm for the squared Hamiltonian did not converge");
+    throw NumericalError("HinfNorm: the QR algorithm for the squared Hamiltonian did not converge");
   }
 }
 
@@ -549,7 +550,7 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
   poles.reserve(static_cast<std::size_t>(2 * n));
   HessenbergEigenvalues hqr;
   if (!hqr.Compute(a, poles)) {
-    throw std::runtime_error("HinfNorm: the QR algorithm for the eigenvalues of A did not converge");
+    throw NumericalError("HinfNorm: the QR algorithm for the eigenvalues of A did not converge");
   }
   double max_abs = 0.0, min_abs = kInf, max_re = -kInf;
   for (const auto& p : poles) {

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "synth/lti/numerical_error.h"
+
 namespace ftc::lti {
 namespace {
 
@@ -54,7 +56,7 @@ Eigen::MatrixXd SolveContinuousLyapunov(const Eigen::MatrixXd& A, const Eigen::M
   // U orthogonal.
   Eigen::RealSchur<Eigen::MatrixXd> schur(A, /*computeU=*/true);
   if (schur.info() != Eigen::Success) {
-    throw std::runtime_error("SolveContinuousLyapunov: real Schur iteration did not converge");
+    throw NumericalError("SolveContinuousLyapunov: real Schur iteration did not converge");
   }
   const Eigen::MatrixXd& T = schur.matrixT();
   const Eigen::MatrixXd& U = schur.matrixU();

@@ -11,6 +11,7 @@
 
 #include "synth/lti/hinf_norm.h"
 #include "synth/lti/poles.h"
+#include "synth/lti/numerical_error.h"
 
 namespace ftc::lti {
 namespace {
@@ -96,7 +97,7 @@ std::vector<Complex> SisoInvariantZeros(const Eigen::MatrixXd& A, const Eigen::M
   N.topLeftCorner(n, n).setIdentity();
   Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> qz(M, N, /*computeEigenvectors=*/false);
   if (qz.info() != Eigen::Success) {
-    throw std::runtime_error("margins: QZ iteration on the Rosenbrock pencil did not converge");
+    throw NumericalError("margins: QZ iteration on the Rosenbrock pencil did not converge");
   }
   const double cut = 1e8 * (1.0 + M.cwiseAbs().rowwise().sum().maxCoeff());
   std::vector<Complex> zeros;

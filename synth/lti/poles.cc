@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "synth/lti/numerical_error.h"
+
 namespace ftc::lti {
 namespace {
 
@@ -30,7 +32,7 @@ Eigen::VectorXcd Poles(const Eigen::MatrixXd& A) {
   if (A.rows() == 0) return Eigen::VectorXcd(0);
   Eigen::EigenSolver<Eigen::MatrixXd> eig(A, /*computeEigenvectors=*/false);
   if (eig.info() != Eigen::Success) {
-    throw std::runtime_error("Poles: the real Schur (QR) iteration did not converge");
+    throw NumericalError("Poles: the real Schur (QR) iteration did not converge");
   }
   Eigen::VectorXcd p = eig.eigenvalues();
   std::sort(p.data(), p.data() + p.size(), PoleLess);

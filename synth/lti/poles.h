@@ -23,7 +23,8 @@ namespace ftc::lti {
 
 // Eigenvalues of the square matrix A, sorted as described above. A 0 x 0 matrix gives an
 // empty vector. Throws std::invalid_argument if A is not square or has a non-finite entry,
-// std::runtime_error if the QR iteration does not converge.
+// lti::NumericalError (a std::runtime_error, numerical_error.h) if the QR iteration does not
+// converge.
 Eigen::VectorXcd Poles(const Eigen::MatrixXd& A);
 Eigen::VectorXcd Poles(const StateSpace& sys);
 

@@ -8,6 +8,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "synth/lti/numerical_error.h"
 #include "synth/tuner/parallel_for.h"
 
 namespace ftc::tuner {
@@ -159,11 +160,14 @@ CertifiedValues Certify(const TuningProblem& problem, const Eigen::VectorXd& x) 
   std::vector<std::vector<double>> values;
   std::vector<double> abscissa;
   for (const auto& point : problem.points) {
-    const Eigen::MatrixXd K = point.gain.Evaluate(x);
-    std::vector<double> v;
-    for (const auto& goal : point.goals) v.push_back(goal.Certified(K).value);
-    values.push_back(std::move(v));
-    abscissa.push_back(goals::ClosedLoopSpectralAbscissa(point.stability_plant, K, false).value);
+    // A method that does not converge on this model says which model it was.
+    lti::WithNumericalContext(fmt::format("model gamma = {:g}", point.label), [&] {
+      const Eigen::MatrixXd K = point.gain.Evaluate(x);
+      std::vector<double> v;
+      for (const auto& goal : point.goals) v.push_back(goal.Certified(K).value);
+      values.push_back(std::move(v));
+      abscissa.push_back(goals::ClosedLoopSpectralAbscissa(point.stability_plant, K, false).value);
+    });
   }
   return Summarize(problem, std::move(values), std::move(abscissa));
 }

@@ -9,6 +9,7 @@
 #include "synth/cli/synthesize_command.h"
 #include "synth/config/design_config.h"
 #include "synth/config/gains_file.h"
+#include "synth/lti/numerical_error.h"
 #include "tests/cli/run_command.h"
 
 namespace ftc {
@@ -118,6 +119,28 @@ TEST(SynthesizeSeam, FailingOptimiserIsReported) {
   EXPECT_NE(out.failure.find("loop z: the optimiser returned no certified values (0 of 3 models)"),
             std::string::npos)
       << out.failure;
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+// The seam: a numerical method that does not converge on a loop's model is the user's problem
+// (an ill-conditioned system), reported with the loop, not an internal error.
+TEST(SynthesizeSeam, NonConvergenceNamesTheLoop) {
+  const TempDir dir("seam_numerical");
+  cli::SynthesizeOptions opt;
+  opt.config_path = kRoot + "/tests/cli/failure_inputs/optimiser_budget.yaml";
+  opt.quiet = true;
+  opt.output_dir = dir.path().string();
+  const design::TuneFunction diverging = [](const tuner::TuningProblem&,
+                                            const tuner::TunerOptions&) -> tuner::TunerResult {
+    throw lti::NumericalError("model gamma = 0: Poles: the real Schur (QR) iteration did not converge");
+  };
+  try {
+    cli::RunSynthesizeCommand(opt, diverging);
+    FAIL() << "no error";
+  } catch (const lti::NumericalError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "loop z: model gamma = 0: Poles: the real Schur (QR) iteration did not converge");
+  }
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 

@@ -1,0 +1,32 @@
+#pragma once
+// NumericalError: a numerical method that did not converge on the user's system (an
+// eigenvalue, real Schur, QZ or Hamiltonian iteration). Not a bug and not a malformed file: a
+// property of the (ill-conditioned) model the user asked for, so ftcsynth reports it as a
+// failure of the work, exit status 1 (kExitFailed, synth/io/exit_codes.h), naming what failed
+// and where ("loop z: model gamma = 0.4: HinfNorm: ... did not converge"), not as an internal
+// error.
+//
+// Where: WithNumericalContext(context, f) runs f and prefixes "context: " to a NumericalError
+// that leaves it, also one that crossed threads (tuner::ParallelFor rethrows in the caller).
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace ftc::lti {
+
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+template <typename F>
+auto WithNumericalContext(const std::string& context, F&& f) -> decltype(std::forward<F>(f)()) {
+  try {
+    return std::forward<F>(f)();
+  } catch (const NumericalError& e) {
+    throw NumericalError(context + ": " + e.what());
+  }
+}
+
+}  // namespace ftc::lti
