@@ -138,7 +138,7 @@ TEST(DesignConfig, HeaderNameMustBeAValidIdentifier) {
   EXPECT_EQ(LoadError(config("2hexa")), "c.yaml:1: name: expected a C++ identifier: starts with "
                                         "a digit" + tail + " (value: '2hexa')");
   EXPECT_EQ(LoadError(config("\"\"")),
-            "c.yaml:1: name: expected a C++ identifier: empty" + tail + " (value: '')");
+            "c.yaml:1: name: expected a C++ identifier: empty" + tail);  // no value to quote
 }
 
 TEST(DesignConfig, BadInputs) {
