@@ -1,7 +1,7 @@
 // ftccodegen: airframe file + gains file -> generated airframe header. Parses arguments and
-// calls the library (generate_from_files.h, atomic_write.h). Exit status: 0 success, 2 bad
-// input (command line, file, value, or an --out path that cannot be written), reported as one
-// line on stderr; 3 an internal error.
+// calls the library (generate_from_files.h, atomic_write.h). Exit status
+// (synth/io/exit_codes.h): 0 success, 2 bad input (command line, file, value, or an --out path
+// that cannot be written), reported as one line on stderr; 3 an internal error.
 //
 //   ftccodegen --airframe models/airframes/firefly_npnpnp.yaml
 //              --gains models/paper_gains.yaml --name paper_hexa --out generated/paper_hexa.hpp
@@ -13,17 +13,15 @@
 #include <string>
 #include <system_error>
 
+#include "ftc_version.h"
 #include "synth/io/atomic_write.h"
 #include "codegen/generate_from_files.h"
+#include "synth/io/exit_codes.h"
 #include "synth/io/input_error.h"
 
-#ifndef FTC_VERSION
-#define FTC_VERSION "0.0.0"
-#endif
-
 namespace {
-constexpr int kExitBadInput = 2;
-constexpr int kExitInternal = 3;
+using ftc::io::kExitBadInput;
+using ftc::io::kExitSuccess;
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -54,15 +52,10 @@ int main(int argc, char** argv) {
   try {
     const std::string text = ftc::codegen::GenerateHeaderFromFiles(req);
     ftc::io::WriteFileAtomically(out, text);
-    return 0;
-  } catch (const ftc::io::InputError& e) {
-    std::fprintf(stderr, "ftccodegen: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::system_error& e) {
-    std::fprintf(stderr, "ftccodegen: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ftccodegen: internal error: %s\n", e.what());
-    return kExitInternal;
+    return kExitSuccess;
+  } catch (...) {
+    const ftc::io::ErrorReport r = ftc::io::ReportException("ftccodegen", std::current_exception());
+    std::fprintf(stderr, "%s\n", r.line.c_str());
+    return r.status;
   }
 }

@@ -9,7 +9,9 @@
 #include <cstring>
 #include <filesystem>
 
+#include "ftc_version.h"
 #include "synth/io/atomic_write.h"
+#include "synth/io/cpp_identifier.h"
 #include "codegen/codegen_input.h"
 #include "codegen/generate_header.h"
 #include "synth/config/design_config.h"
@@ -183,7 +185,7 @@ EmitOutcome EmitDesignOutputs(const config::DesignConfig& config,
   if (!config.header_path.empty()) {
     try {
       header = codegen::GenerateHeader(config.name, "", config.gravity, config.airframe, schedule,
-                                       FTC_VERSION_STRING);
+                                       FTC_VERSION);
     } catch (const std::invalid_argument& ex) {
       // The inputs were checked up front, so this is the design failing a check of the
       // generator (e.g. the MRAC reference model A - B Upsilon_0 K_0 not Hurwitz): a failure.
@@ -196,7 +198,7 @@ EmitOutcome EmitDesignOutputs(const config::DesignConfig& config,
     try {
       out.flights = VerifyInFlight(
           codegen::MakeCodegenInput(config.name, "ftc_generated::" + config.name,
-                                    FTC_VERSION_STRING, "", config.gravity, schedule,
+                                    FTC_VERSION, "", config.gravity, schedule,
                                     config.airframe),
           config.flight_reference);
     } catch (const std::invalid_argument& ex) {
@@ -213,7 +215,7 @@ EmitOutcome EmitDesignOutputs(const config::DesignConfig& config,
       try {
         out.corner_flights = VerifyAtCorners(
             codegen::MakeCodegenInput(config.name, "ftc_generated::" + config.name,
-                                      FTC_VERSION_STRING, "", config.gravity, schedule,
+                                      FTC_VERSION, "", config.gravity, schedule,
                                       config.airframe),
             out.flights->reference, corners);
       } catch (const std::invalid_argument& ex) {
@@ -267,9 +269,9 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o, const design:
     throw io::InputError(config.file, 1, "airframe", "",
                          "output.header needs an airframe (missing key)");
   }
-  if (!codegen::IsIdentifier(config.name)) {
+  if (const std::string why = io::CppIdentifierProblem(config.name); !why.empty()) {
     throw io::InputError(config.file, 1, "name", config.name,
-                         "expected a C++ identifier (it names the header's namespace)");
+                         "expected a C++ identifier: " + why + " (it names the header's namespace)");
   }
   // The header (with its MRAC model) needs every loop: checked now, not after the synthesis.
   if (!config.header_path.empty()) {

@@ -8,6 +8,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "synth/lti/numerical_error.h"
 #include "synth/parallel/parallel_for.h"
 #include "synth/tuner/stabilise.h"
 
@@ -180,9 +181,12 @@ CertifiedValues Certify(const TuningProblem& problem, const Eigen::VectorXd& x, 
   parallel::ParallelFor(static_cast<int>(problem.points.size()), threads, [&](int pi) {
     const std::size_t p = static_cast<std::size_t>(pi);
     const auto& point = problem.points[p];
-    const Eigen::MatrixXd K = point.gain.Evaluate(x);
-    for (const auto& goal : point.goals) values[p].push_back(goal.Certified(K).value);
-    abscissa[p] = goals::ClosedLoopSpectralAbscissa(point.stability_plant, K, false).value;
+    // A method that does not converge on this model says which model it was.
+    lti::WithNumericalContext(fmt::format("model gamma = {:g}", point.label), [&] {
+      const Eigen::MatrixXd K = point.gain.Evaluate(x);
+      for (const auto& goal : point.goals) values[p].push_back(goal.Certified(K).value);
+      abscissa[p] = goals::ClosedLoopSpectralAbscissa(point.stability_plant, K, false).value;
+    });
   });
   return Summarize(problem, std::move(values), std::move(abscissa));
 }

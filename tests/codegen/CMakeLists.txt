@@ -12,9 +12,9 @@ ftc_add_test(codegen_generated_runtime_test SOURCES generated_runtime_test.cc
 target_include_directories(codegen_generated_runtime_test PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Each header compiled ALONE (a TU that includes only it) with the strictest flags an embedded
-# target would use, and once with the runtime's AirframeContract static_assert.
-set(FTC_GENERATED_STRICT_FLAGS -std=c++17 -Wall -Wextra -Werror -pedantic -fno-exceptions
-    -fno-rtti -Wshadow -Wdouble-promotion -Wconversion)
+# target would use (C++17 and FTC_RUNTIME_STRICT_FLAGS, runtime/CMakeLists.txt), and once with
+# the runtime's AirframeContract static_assert.
+set(FTC_GENERATED_STRICT_FLAGS -std=c++17 ${FTC_RUNTIME_STRICT_FLAGS})
 function(ftc_header_compile_tests label header namespace)
   set(alone ${CMAKE_CURRENT_BINARY_DIR}/compile_${label}_alone.cc)
   set(contract ${CMAKE_CURRENT_BINARY_DIR}/compile_${label}_contract.cc)
@@ -39,20 +39,17 @@ foreach(golden hexa_npnpnp quad_x_custom)
   ftc_header_compile_tests(golden_${golden} ${CMAKE_CURRENT_SOURCE_DIR}/golden/${golden}.hpp
                            ftc_generated::${golden})
 endforeach()
-file(STRINGS ${PROJECT_SOURCE_DIR}/generated/manifest.txt manifest REGEX "^[a-z]")
-foreach(line IN LISTS manifest)
-  string(REGEX MATCH "^[A-Za-z0-9_]+" name "${line}")
+ftc_generated_headers(ftc_codegen_generated ${PROJECT_SOURCE_DIR})
+foreach(name ${ftc_codegen_generated_NAMES})
   ftc_header_compile_tests(${name} ${PROJECT_SOURCE_DIR}/generated/${name}.hpp
                            ftc_generated::${name})
 endforeach()
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-             ${PROJECT_SOURCE_DIR}/generated/manifest.txt)
 
 # generated/ is what the tool makes now, byte for byte.
 add_test(NAME codegen_generated_up_to_date
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:ftccodegen> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DMODE=check -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/generated_check
-          -P ${PROJECT_SOURCE_DIR}/codegen/generated_headers.cmake)
+          -P ${PROJECT_SOURCE_DIR}/cmake/generated_headers.cmake)
 set_tests_properties(codegen_generated_up_to_date PROPERTIES LABELS codegen)
 
 # The tool's bad-input contract: exit 2 and one line naming file, line and key.
@@ -87,6 +84,13 @@ ftc_tool_exit_test(not_an_airframe "^ftccodegen: error: .*paper_gains.yaml:[0-9]
 ftc_tool_exit_test(missing_option "^ftccodegen: error: --airframe is required" ${gains} ${out})
 ftc_tool_exit_test(bad_name "^ftccodegen: error: <command line>: --name: expected a C[+][+] identifier"
   --airframe ${PROJECT_SOURCE_DIR}/models/airframes/quad_x.yaml ${gains} --name "a b" --out t.hpp)
+ftc_tool_exit_test(reserved_name
+  "^ftccodegen: error: <command line>: --name: expected a C[+][+] identifier .*: reserved"
+  --airframe ${PROJECT_SOURCE_DIR}/models/airframes/quad_x.yaml ${gains} --name __x --out t.hpp)
+ftc_tool_exit_test(bad_namespace
+  "^ftccodegen: error: <command line>: --namespace: expected a C[+][+] namespace name .*'int' a C[+][+] keyword"
+  --airframe ${PROJECT_SOURCE_DIR}/models/airframes/quad_x.yaml ${gains} --name t
+  --namespace ftc_generated::int --out t.hpp)
 ftc_tool_exit_test(bad_out "^ftccodegen: error: cannot write"
   --airframe ${PROJECT_SOURCE_DIR}/models/airframes/quad_x.yaml ${gains}
   --name t --out ${CMAKE_CURRENT_BINARY_DIR}/no/such/dir/t.hpp)
