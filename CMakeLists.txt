@@ -46,6 +46,7 @@ add_library(ftc_warnings INTERFACE)
 target_compile_options(ftc_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 add_subdirectory(runtime)
+add_subdirectory(plot)
 add_subdirectory(synth)
 add_subdirectory(codegen)
 add_subdirectory(sim)

@@ -1,6 +1,6 @@
 # sim/: nonlinear 6-DOF plant, scenarios and the closed loop with the runtime controller
 # (README.md in this folder). Depends on the runtime, on io (YAML, JSON) and on the plot writer
-# (synth/report/plot_writer.h, PLplot) for the plots of a run.
+# (plot/plot_writer.h, ftc::plot_writer: PLplot, no Eigen) for the plots of a run.
 add_library(ftc_sim plant.cc scenario.cc run.cc run_values.cc run_plots.cc airframes.cc campaign.cc
             fault_set.cc)
 add_library(ftc::sim ALIAS ftc_sim)

@@ -24,7 +24,7 @@
 #include "sim/scenario.h"
 #include "synth/io/atomic_write.h"
 #include "synth/io/input_error.h"
-#include "synth/report/plot_writer.h"
+#include "plot/plot_writer.h"
 
 namespace {
 constexpr int kExitBadInput = 2;
@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
       sc.controller = *k;
     }
     // A bad --out is bad input: rejected before the run, with nothing written.
-    if (!out_dir.empty()) ftc::report::PrepareOutputFolder(out_dir);
+    if (!out_dir.empty()) ftc::plot::PrepareOutputFolder(out_dir);
     ftc::sim::RunOptions opt;
     opt.keep_log = !out_dir.empty();
     const ftc::sim::RunResult r = ftc::sim::RunScenario(sc, opt);

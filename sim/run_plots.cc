@@ -12,11 +12,11 @@
 namespace ftc::sim {
 namespace {
 
-using report::Figure;
-using report::LegendPosition;
-using report::Panel;
-using report::Series;
-using report::VerticalLine;
+using plot::Figure;
+using plot::LegendPosition;
+using plot::Panel;
+using plot::Series;
+using plot::VerticalLine;
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr int kBlack = -1;
@@ -52,7 +52,7 @@ std::string RunSubtitle(const Scenario& sc, const RunResult& r) {
     verdict = "not recovered, RMS error " + Format("%.3f", m.rms_position_error_m) + " m";
     if (!sc.faults.empty()) verdict += " after the fault";
   }
-  return report::EscapeText(r.airframe + ", fdd " + r.fdd + ": " + verdict);
+  return plot::EscapeText(r.airframe + ", fdd " + r.fdd + ": " + verdict);
 }
 
 // Fault onsets (short dashes, grey), ends of ramps (long dashes, grey), start and end of a wind
@@ -127,7 +127,7 @@ class Builder {
 
   Figure Base(const std::string& what, int rows, int cols, int height) const {
     Figure f;
-    f.title = report::EscapeText(r_.scenario + ", " + r_.controller) + ": " + what;
+    f.title = plot::EscapeText(r_.scenario + ", " + r_.controller) + ": " + what;
     f.subtitle = RunSubtitle(sc_, r_);
     f.rows = rows;
     f.cols = cols;
@@ -386,7 +386,7 @@ std::vector<std::string> WriteRunPlots(const Scenario& sc, const RunResult& r,
   std::vector<std::string> stems;
   for (const RunFigure& f : BuildRunFigures(sc, r, opt)) {
     const std::string stem = RunStem(r) + "_" + f.name;
-    report::WriteFigure(f.figure, dir, stem);
+    plot::WriteFigure(f.figure, dir, stem);
     stems.push_back(stem);
   }
   return stems;

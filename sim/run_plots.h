@@ -1,7 +1,7 @@
 #pragma once
 // sim/run_plots.h - the figures of one simulation run (`ftcsim --out DIR`), after the paper's
 // Figs. 7-12, built from the run's log (run.h) and written as PNG and SVG by the plot writer
-// (synth/report/plot_writer.h: atomic, deterministic bytes):
+// (plot/plot_writer.h: atomic, deterministic bytes):
 //
 //   STEM_position  x, y, z against the reference (m), one panel each (Figs. 10-12)
 //   STEM_attitude  roll, pitch, yaw (deg); yaw with its reference
@@ -31,7 +31,7 @@
 
 #include "sim/run.h"
 #include "sim/scenario.h"
-#include "synth/report/plot_writer.h"
+#include "plot/plot_writer.h"
 
 namespace ftc::sim {
 
@@ -41,7 +41,7 @@ struct RunPlotOptions {
 
 struct RunFigure {
   std::string name;  ///< "position", "attitude", "motors", "lve", "gains", "path"
-  report::Figure figure;
+  plot::Figure figure;
 };
 
 /// "<scenario>_<controller>", '+' written '_': the stem of the CSV log and of the plots.

@@ -9,7 +9,7 @@
 #   config/      loaders of requirements, design configurations and gains files
 #   tuner/       the structured multi-model tuner (general: knows no multicopter)
 #   design/      the multi-model design problem and its evaluation (Tables 2 and 3)
-#   report/      text and JSON reports
+#   report/      text and JSON reports, the design plots (on the plot writer, plot/)
 #   cli/         the ftcsynth command: argument parsing only, calls the libraries
 add_subdirectory(lti)
 add_subdirectory(io)

@@ -23,7 +23,7 @@ std::string RunEvaluateCommand(const std::string& config_path, const std::string
                            "no gains for loop '" + loop.name + "' of " + config_path);
     }
   }
-  if (!report_dir.empty()) report::PrepareOutputFolder(report_dir);
+  if (!report_dir.empty()) plot::PrepareOutputFolder(report_dir);
   const design::Evaluation e = design::EvaluateDesign(config, gains);
   if (!report_dir.empty()) report::WriteReportPlots(config, gains, report_dir);
   if (json) return report::EvaluationJson(e).Dump(2) + "\n";

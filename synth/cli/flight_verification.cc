@@ -178,11 +178,11 @@ io::Json FlightVerificationJson(const FlightVerification& v) {
   return j;
 }
 
-report::Figure FlightVerificationFigure(const FlightVerification& v) {
-  report::Figure f;
-  f.title = report::EscapeText("Flight verification of " + v.design);
+plot::Figure FlightVerificationFigure(const FlightVerification& v) {
+  plot::Figure f;
+  f.title = plot::EscapeText("Flight verification of " + v.design);
   const sim::FaultSetComparison& c = v.comparison;
-  f.subtitle = report::EscapeText(
+  f.subtitle = plot::EscapeText(
       v.reference.empty()
           ? fmt::format("{} faults: survives {}, mean max position error {:.3f} m", c.faults,
                         c.design_survived, c.design_mean_max_error_m)
@@ -195,13 +195,13 @@ report::Figure FlightVerificationFigure(const FlightVerification& v) {
   f.width = 1200;
   f.height = 800;
   auto panel = [&](const std::string& ylabel, auto value) {
-    report::Panel p;
+    plot::Panel p;
     p.xlabel = "fault (order of the fault set; crashed flights: no point)";
     p.ylabel = ylabel;
     auto series = [&](const std::vector<sim::FaultSetRun>& runs, const std::string& label, int color,
                       const char* marker) {
-      report::Series s;
-      s.label = report::EscapeText(label);
+      plot::Series s;
+      s.label = plot::EscapeText(label);
       s.color = color;
       s.line_style = 0;
       s.marker = marker;

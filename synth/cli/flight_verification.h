@@ -22,7 +22,7 @@
 #include "synth/config/design_config.h"
 #include "synth/io/json.h"
 #include "synth/multicopter/parameter_factors.h"
-#include "synth/report/plot_writer.h"
+#include "plot/plot_writer.h"
 
 namespace ftc::cli {
 
@@ -50,7 +50,7 @@ std::string FormatFlightVerification(const FlightVerification& v);
 /// report.json's "flight_verification": per-fault metrics of both designs and the summary.
 io::Json FlightVerificationJson(const FlightVerification& v);
 /// The figure: maximum position error and recovery time per fault, design and reference.
-report::Figure FlightVerificationFigure(const FlightVerification& v);
+plot::Figure FlightVerificationFigure(const FlightVerification& v);
 
 /// The fault set flown at the corners of a design's mass and inertia box (the uncertainty's
 /// mass, inertia_xx, inertia_yy and inertia_zz ranges; the simulator's true airframe scaled by

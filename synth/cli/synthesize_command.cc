@@ -240,10 +240,10 @@ EmitOutcome EmitDesignOutputs(const config::DesignConfig& config,
     out.files.push_back(config.report_path);
   }
   if (!o.report_dir.empty()) {
-    report::PrepareOutputFolder(o.report_dir);
+    plot::PrepareOutputFolder(o.report_dir);
     auto stems = report::WriteReportPlots(config, schedule, o.report_dir);
     if (out.flights) {
-      report::WriteFigure(FlightVerificationFigure(*out.flights), o.report_dir, "flight_verification");
+      plot::WriteFigure(FlightVerificationFigure(*out.flights), o.report_dir, "flight_verification");
       stems.push_back("flight_verification");
     }
     out.files.push_back(fmt::format("{} plots (PNG and SVG) to {}", stems.size(), o.report_dir));

@@ -16,6 +16,15 @@
 namespace ftc::report {
 namespace {
 
+using plot::AutoRange;
+using plot::EscapeText;
+using plot::Figure;
+using plot::LegendPosition;
+using plot::Panel;
+using plot::Region;
+using plot::Series;
+using plot::WriteFigure;
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::vector<double> Linspace(double a, double b, int n) {

@@ -35,7 +35,7 @@
 #include "synth/goals/goal_plant.h"
 #include "synth/goals/pole_goal.h"
 #include "synth/lti/state_space.h"
-#include "synth/report/plot_writer.h"
+#include "plot/plot_writer.h"
 
 namespace ftc::report {
 
@@ -99,11 +99,11 @@ std::vector<GoalCurves> ComputeGoalCurves(const design::LoopDesign& design,
                                           const control::LoopGains& gains, int n_points);
 
 // The figures of the curves above (plain data in, plain figure out).
-Figure GainFigure(const std::string& loop, const GainCurves& curves,
+plot::Figure GainFigure(const std::string& loop, const GainCurves& curves,
                   const std::vector<double>& design_gammas);
-Figure PoleFigure(const std::string& loop, const PoleCurves& curves);
-Figure StepFigure(const std::string& loop, const std::vector<StepCurve>& curves);
-Figure GoalFigure(const std::string& loop, const GoalCurves& curves);
+plot::Figure PoleFigure(const std::string& loop, const PoleCurves& curves);
+plot::Figure StepFigure(const std::string& loop, const std::vector<StepCurve>& curves);
+plot::Figure GoalFigure(const std::string& loop, const GoalCurves& curves);
 
 // Writes every figure of one loop into dir; returns the file stems written (each with .png
 // and .svg). Throws io::InputError when dir cannot be written.

@@ -187,12 +187,12 @@ TEST_F(PlotsTest, UnwritableFolderIsAnInputErrorAndWritesNothing) {
 }
 
 TEST(PlotWriter, AutoRange) {
-  EXPECT_EQ(AutoRange({0.5, 20.0}, true), std::make_pair(0.1, 100.0));
-  const auto r = AutoRange({0.0, 10.0}, false);
+  EXPECT_EQ(plot::AutoRange({0.5, 20.0}, true), std::make_pair(0.1, 100.0));
+  const auto r = plot::AutoRange({0.0, 10.0}, false);
   EXPECT_DOUBLE_EQ(r.first, -0.5);
   EXPECT_DOUBLE_EQ(r.second, 10.5);
-  EXPECT_EQ(AutoRange({2.0, 2.0}, false), std::make_pair(1.8, 2.2));
-  EXPECT_EQ(EscapeText("a#b"), "a##b");
+  EXPECT_EQ(plot::AutoRange({2.0, 2.0}, false), std::make_pair(1.8, 2.2));
+  EXPECT_EQ(plot::EscapeText("a#b"), "a##b");
 }
 
 int RunFtcsynth(const std::string& args) {

@@ -33,7 +33,7 @@ CaseRun RunCase(const std::string& file, ControllerKind k) {
   return run;
 }
 
-const report::Panel& PanelOf(const std::vector<RunFigure>& figs, const std::string& name,
+const plot::Panel& PanelOf(const std::vector<RunFigure>& figs, const std::string& name,
                              std::size_t i) {
   for (const RunFigure& f : figs) {
     if (f.name == name) return f.figure.panels.at(i);
@@ -106,13 +106,13 @@ TEST(RunPlots, Case1FiguresMatchTheLog) {
   const std::size_t expect_series[5][4] = {{2, 2, 2}, {1, 1, 2}, {6, 6}, {4, 12}, {1, 1, 1, 1}};
   const std::size_t expect_panels[5] = {3, 3, 2, 2, 4};
   for (std::size_t f = 0; f < figs.size(); ++f) {
-    const report::Figure& fig = figs[f].figure;
+    const plot::Figure& fig = figs[f].figure;
     ASSERT_EQ(fig.panels.size(), expect_panels[f]) << figs[f].name;
     EXPECT_EQ(fig.rows * fig.cols, static_cast<int>(expect_panels[f])) << figs[f].name;
     EXPECT_EQ(fig.title.rfind("case1, ftc: ", 0), 0u) << fig.title;
     EXPECT_EQ(fig.subtitle.rfind("hexa, fdd runtime: recovered ", 0), 0u) << fig.subtitle;
     for (std::size_t p = 0; p < fig.panels.size(); ++p) {
-      const report::Panel& panel = fig.panels[p];
+      const plot::Panel& panel = fig.panels[p];
       EXPECT_EQ(panel.series.size(), expect_series[f][p]) << figs[f].name << " panel " << p;
       EXPECT_EQ(panel.xlabel, "time (s)");
       EXPECT_FALSE(panel.ylabel.empty());
@@ -123,7 +123,7 @@ TEST(RunPlots, Case1FiguresMatchTheLog) {
       ASSERT_EQ(panel.vertical_lines.size(), 1u) << figs[f].name;
       EXPECT_EQ(panel.vertical_lines[0].x, 5.0);
       EXPECT_EQ(panel.vertical_lines[0].label, "fault onset");
-      for (const report::Series& s : panel.series) {
+      for (const plot::Series& s : panel.series) {
         ASSERT_EQ(s.x.size(), r.log.size()) << figs[f].name << " " << s.label;
         ASSERT_EQ(s.y.size(), r.log.size());
         for (std::size_t k = 0; k < s.x.size(); ++k) {
@@ -232,17 +232,17 @@ TEST(RunPlots, Case3PathAgainstTheCircle) {
   const auto figs = BuildRunFigures(run.sc, run.r);
   ASSERT_EQ(figs.size(), 6u);
   ASSERT_EQ(figs[5].name, "path");
-  const report::Panel& p = figs[5].figure.panels.at(0);
+  const plot::Panel& p = figs[5].figure.panels.at(0);
   EXPECT_EQ(p.xlabel, "x (m)");
   EXPECT_EQ(p.ylabel, "y (m)");
   ASSERT_GE(p.series.size(), 4u);  // circle, path, start, fault onset, end
-  const report::Series& circle = p.series[0];
+  const plot::Series& circle = p.series[0];
   ASSERT_EQ(circle.x.size(), 361u);
   for (std::size_t k = 0; k < circle.x.size(); ++k) {
     // case3.yaml: centre (0, 0), radius 1.
     EXPECT_NEAR(std::hypot(circle.x[k], circle.y[k]), 1.0, 1e-12);
   }
-  const report::Series& path = p.series[1];
+  const plot::Series& path = p.series[1];
   EXPECT_LE(path.x.size(), 2000u);
   EXPECT_EQ(path.x.front(), run.r.log.front().pos[0]);
   EXPECT_EQ(path.y.back(), run.r.log.back().pos[1]);
@@ -258,7 +258,7 @@ TEST(RunPlots, Case3PathAgainstTheCircle) {
     EXPECT_LE(path.y[k], p.y_range->second);
   }
   // The fault-onset marker sits at the logged position of the first row at or after 5 s.
-  const report::Series& onset = p.series[3];
+  const plot::Series& onset = p.series[3];
   EXPECT_EQ(onset.label, "fault onset");
   ASSERT_EQ(onset.x.size(), 1u);
   std::size_t k5 = 0;

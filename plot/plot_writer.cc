@@ -1,4 +1,4 @@
-#include "synth/report/plot_writer.h"
+#include "plot/plot_writer.h"
 
 #include <plplot/plplot.h>
 
@@ -13,7 +13,7 @@
 
 #include "synth/io/input_error.h"
 
-namespace ftc::report {
+namespace ftc::plot {
 namespace {
 
 // cmap0 layout: 0 background, 1 black (axes, text), 2 grey (grid), 3-6 light fills,
@@ -387,4 +387,4 @@ void WriteFigure(const Figure& figure, const std::string& dir, const std::string
   }
 }
 
-}  // namespace ftc::report
+}  // namespace ftc::plot

@@ -10,6 +10,10 @@
 // 5.15's svg and pngcairo devices embed no date or host name, so the same figure gives the
 // same bytes (tests/report checks this). PLplot's state is global: renders are serialised.
 //
+// Its own library below synth/report and sim/, with plain data at its boundary (strings and
+// vectors of doubles): it depends on PLplot and on io::InputError (synth/io/input_error.h,
+// library ftc::input_error, standard library only), not on Eigen, lti or the rest of io.
+//
 // Text is PLplot text: "#gg" is a Greek gamma, "#gw" omega, "#gs" sigma, "#u...#d" raises;
 // EscapeText() protects arbitrary strings (a lone '#').
 
@@ -18,7 +22,7 @@
 #include <utility>
 #include <vector>
 
-namespace ftc::report {
+namespace ftc::plot {
 
 struct Series {
   std::string label;             // empty: not in the legend
@@ -89,4 +93,4 @@ void PrepareOutputFolder(const std::string& dir);
 // created or written; the final files are then untouched.
 void WriteFigure(const Figure& figure, const std::string& dir, const std::string& stem);
 
-}  // namespace ftc::report
+}  // namespace ftc::plot
