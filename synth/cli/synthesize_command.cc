@@ -252,7 +252,10 @@ EmitOutcome EmitDesignOutputs(const config::DesignConfig& config,
   return out;
 }
 
-SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o, const design::TuneFunction& tune) {
+namespace {
+
+// The configuration with --output-dir applied, and the checks that need only it.
+config::DesignConfig LoadForSynthesis(const SynthesizeOptions& o) {
   config::DesignConfig config = config::LoadDesignConfig(o.config_path);
   if (!o.output_dir.empty()) {
     const std::filesystem::path dir(o.output_dir);
@@ -286,6 +289,11 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o, const design:
                            "psi; missing");
     }
   }
+  return config;
+}
+
+// The tuner's options: the configuration's, overridden by the command line (checked here).
+tuner::TunerOptions TunerOptionsFor(const config::DesignConfig& config, const SynthesizeOptions& o) {
   tuner::TunerOptions t;
   t.random_starts = config.starts;
   t.seed = config.seed;
@@ -304,21 +312,149 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o, const design:
                          "expected a positive number of evaluations");
   }
   if (o.max_evaluations > 0) t.inner.max_evaluations = o.max_evaluations;
-  // Every output path is checked before any work: a bad one is exit 2 with nothing computed.
-  CheckOutputPaths(config, o);
-  if (!config.flight_reference.empty() && !o.skip_flights) {
-    const sim::AirframeEntry* ref = sim::FindAirframe(config.flight_reference);
-    const int rotors = config.has_airframe ? config.airframe.num_rotors() : 0;
-    if (ref == nullptr) {
-      throw io::InputError(config.file, config.flight_reference_line, "flight_reference",
-                           config.flight_reference, "the simulator has no such header (generated/)");
-    }
-    if (config.has_airframe && ref->num_rotors != rotors) {
-      throw io::InputError(config.file, config.flight_reference_line, "flight_reference",
-                           config.flight_reference,
-                           fmt::format("has {} rotors, the airframe {}", ref->num_rotors, rotors));
+  return t;
+}
+
+// flight_reference names a header of the simulator with as many rotors as the airframe.
+void CheckFlightReference(const config::DesignConfig& config, const SynthesizeOptions& o) {
+  if (config.flight_reference.empty() || o.skip_flights) return;
+  const sim::AirframeEntry* ref = sim::FindAirframe(config.flight_reference);
+  const int rotors = config.has_airframe ? config.airframe.num_rotors() : 0;
+  if (ref == nullptr) {
+    throw io::InputError(config.file, config.flight_reference_line, "flight_reference",
+                         config.flight_reference, "the simulator has no such header (generated/)");
+  }
+  if (config.has_airframe && ref->num_rotors != rotors) {
+    throw io::InputError(config.file, config.flight_reference_line, "flight_reference",
+                         config.flight_reference,
+                         fmt::format("has {} rotors, the airframe {}", ref->num_rotors, rotors));
+  }
+}
+
+// Why nothing was written: the first failing loop, then the stability check or emit error.
+std::string FailureSummary(const design::SynthesisResult& s, const EmitOutcome& emitted,
+                           const std::vector<std::string>& check_failures) {
+  std::string failure = "synthesis failed, no files written";
+  for (const auto& l : s.loops) {
+    if (!l.failures.empty()) {
+      failure += fmt::format(": loop {}: {}", l.loop, l.failures.front());
+      const std::size_t more = l.failures.size() - 1;
+      if (more > 0) failure += fmt::format(" (and {} more)", more);
+      break;
     }
   }
+  if (s.feasible && !check_failures.empty()) {
+    failure += ": independent stability check: " + check_failures.front();
+  }
+  if (s.feasible && !emitted.error.empty()) failure += ": " + emitted.error;
+  return failure;
+}
+
+// --json: the evaluation, failures, flights, robust rounds and time as one object.
+std::string SynthesisJson(const design::SynthesisResult& s, const design::Evaluation& e,
+                          const EmitOutcome& emitted,
+                          const std::vector<std::string>& check_failures, bool feasible) {
+  io::Json j = report::EvaluationJson(e);
+  j["feasible"] = feasible;
+  io::Json failures = io::Json::MakeObject();
+  for (const auto& l : s.loops) {
+    if (l.failures.empty()) continue;
+    io::Json lines = io::Json::MakeArray();
+    for (const auto& f : l.failures) lines.push_back(f);
+    failures[l.loop] = std::move(lines);
+  }
+  j["failures"] = std::move(failures);
+  io::Json stability = io::Json::MakeArray();
+  for (const auto& f : check_failures) stability.push_back(f);
+  j["stability_check_failures"] = std::move(stability);
+  if (!emitted.error.empty()) j["error"] = emitted.error;
+  if (emitted.flights) j["flight_verification"] = FlightVerificationJson(*emitted.flights);
+  if (emitted.corner_flights) j["corner_flights"] = CornerVerificationJson(*emitted.corner_flights);
+  // Robust designs: per loop the rounds (robust.h) and the worst over the box as far as known.
+  io::Json robust = io::Json::MakeObject();
+  bool any_robust = false;
+  for (const auto& l : s.loops) {
+    if (l.robust_rounds.empty()) continue;
+    any_robust = true;
+    io::Json rounds = io::Json::MakeArray();
+    for (const auto& rr : l.robust_rounds) {
+      io::Json r = io::Json::MakeObject();
+      r["parameter_points"] = rr.parameter_points;
+      r["models"] = rr.models;
+      r["tuned_worst"] = rr.tuned_worst;
+      r["search_worst"] = rr.search_worst;
+      r["worst_point"] = multicopter::FormatFactors(rr.worst_point);
+      r["search_evaluations"] = rr.search_evaluations;
+      r["added"] = rr.added;
+      r["seconds"] = rr.seconds;
+      rounds.push_back(std::move(r));
+    }
+    io::Json loop = io::Json::MakeObject();
+    loop["rounds"] = std::move(rounds);
+    loop["worst_over_box"] = l.robust_worst;
+    robust[l.loop] = std::move(loop);
+  }
+  if (any_robust) j["robust"] = std::move(robust);
+  j["seconds"] = s.seconds;
+  return j.Dump(2) + "\n";
+}
+
+// The text report: evaluation, flights, per-loop tuning lines, failures, files written.
+std::string SynthesisText(const config::DesignConfig& config, const design::SynthesisResult& s,
+                          const design::Evaluation& e, const EmitOutcome& emitted,
+                          const std::vector<std::string>& check_failures, bool feasible) {
+  std::string text = report::FormatEvaluation(e);
+  if (emitted.flights) text += "\n" + FormatFlightVerification(*emitted.flights) + "\n";
+  if (emitted.corner_flights) text += FormatCornerVerification(*emitted.corner_flights) + "\n";
+  for (const auto& l : s.loops) {
+    std::string stages;
+    for (std::size_t k = 1; k < l.result.stages.size(); ++k) {
+      const auto& st = l.result.stages[k];
+      stages += fmt::format("{}{:.4g}{}", k == 1 ? ", lexicographic stages (worst free goal): " : " -> ",
+                            st.worst_free, st.accepted ? "" : " (rejected)");
+    }
+    text += fmt::format("{}: {} starts, best {}, certified worst soft {:.4g}{}, {:.2f} s{}\n",
+                        l.loop, l.result.starts.size(), l.result.best_start,
+                        l.result.certified.worst_soft, stages, l.seconds,
+                        l.result.feasible ? "" : ", INFEASIBLE");
+    if (!l.robust_rounds.empty()) {
+      const design::RobustRound& last = l.robust_rounds.back();
+      text += fmt::format(
+          "  {} robust: {} rounds, {} parameter points ({} models), worst soft over the box "
+          "{:.4g} (searched: {:.4g} at {}){}\n",
+          l.loop, l.robust_rounds.size(), l.parameter_points.size(),
+          l.parameter_points.size() * config.design_gammas.size(), l.robust_worst,
+          last.search_worst, multicopter::FormatFactors(last.worst_point),
+          last.search_worst > (1.0 + config.uncertainty.tolerance) * last.tuned_worst
+              ? ", round cap reached" : "");
+    }
+  }
+  text += fmt::format("synthesis {} in {:.2f} s\n", feasible ? "feasible" : "INFEASIBLE",
+                      s.seconds);
+  for (const auto& l : s.loops) {
+    for (const auto& f : l.failures) text += "  " + l.loop + ": " + f + "\n";
+  }
+  if (s.feasible && !emitted.error.empty()) text += emitted.error + "\n";
+  if (s.feasible && !emitted.written && emitted.error.empty()) {
+    text += "the final gains fail the independent stability check:\n";
+    for (const auto& f : check_failures) text += "  " + f + "\n";
+  }
+  if (feasible) {
+    for (const auto& f : emitted.files) text += "wrote " + f + "\n";
+  } else {
+    text += "no files written: the design is not feasible\n";
+  }
+  return text;
+}
+
+}  // namespace
+
+SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o, const design::TuneFunction& tune) {
+  const config::DesignConfig config = LoadForSynthesis(o);
+  tuner::TunerOptions t = TunerOptionsFor(config, o);
+  // Every output path is checked before any work: a bad one is exit 2 with nothing computed.
+  CheckOutputPaths(config, o);
+  CheckFlightReference(config, o);
   if (!o.quiet) t.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   const design::SynthesisResult s = design::Synthesize(config, t, tune);
   design::Evaluation e = design::EvaluateDesign(config, s.schedule);
@@ -335,107 +471,11 @@ SynthesizeOutcome RunSynthesizeCommand(const SynthesizeOptions& o, const design:
   const std::vector<std::string> check_failures = emitted.check.Failures();
   SynthesizeOutcome out;
   out.feasible = s.feasible && emitted.written;
-  if (!out.feasible) {
-    out.failure = "synthesis failed, no files written";
-    for (const auto& l : s.loops) {
-      if (!l.failures.empty()) {
-        out.failure += fmt::format(": loop {}: {}", l.loop, l.failures.front());
-        const std::size_t more = l.failures.size() - 1;
-        if (more > 0) out.failure += fmt::format(" (and {} more)", more);
-        break;
-      }
-    }
-    if (s.feasible && !check_failures.empty()) {
-      out.failure += ": independent stability check: " + check_failures.front();
-    }
-    if (s.feasible && !emitted.error.empty()) out.failure += ": " + emitted.error;
-  }
+  if (!out.feasible) out.failure = FailureSummary(s, emitted, check_failures);
   if (o.json) {
-    io::Json j = report::EvaluationJson(e);
-    j["feasible"] = out.feasible;
-    io::Json failures = io::Json::MakeObject();
-    for (const auto& l : s.loops) {
-      if (l.failures.empty()) continue;
-      io::Json lines = io::Json::MakeArray();
-      for (const auto& f : l.failures) lines.push_back(f);
-      failures[l.loop] = std::move(lines);
-    }
-    j["failures"] = std::move(failures);
-    io::Json stability = io::Json::MakeArray();
-    for (const auto& f : check_failures) stability.push_back(f);
-    j["stability_check_failures"] = std::move(stability);
-    if (!emitted.error.empty()) j["error"] = emitted.error;
-    if (emitted.flights) j["flight_verification"] = FlightVerificationJson(*emitted.flights);
-    if (emitted.corner_flights) j["corner_flights"] = CornerVerificationJson(*emitted.corner_flights);
-    // Robust designs: per loop the rounds (robust.h) and the worst over the box as far as known.
-    io::Json robust = io::Json::MakeObject();
-    bool any_robust = false;
-    for (const auto& l : s.loops) {
-      if (l.robust_rounds.empty()) continue;
-      any_robust = true;
-      io::Json rounds = io::Json::MakeArray();
-      for (const auto& rr : l.robust_rounds) {
-        io::Json r = io::Json::MakeObject();
-        r["parameter_points"] = rr.parameter_points;
-        r["models"] = rr.models;
-        r["tuned_worst"] = rr.tuned_worst;
-        r["search_worst"] = rr.search_worst;
-        r["worst_point"] = multicopter::FormatFactors(rr.worst_point);
-        r["search_evaluations"] = rr.search_evaluations;
-        r["added"] = rr.added;
-        r["seconds"] = rr.seconds;
-        rounds.push_back(std::move(r));
-      }
-      io::Json loop = io::Json::MakeObject();
-      loop["rounds"] = std::move(rounds);
-      loop["worst_over_box"] = l.robust_worst;
-      robust[l.loop] = std::move(loop);
-    }
-    if (any_robust) j["robust"] = std::move(robust);
-    j["seconds"] = s.seconds;
-    out.text = j.Dump(2) + "\n";
+    out.text = SynthesisJson(s, e, emitted, check_failures, out.feasible);
   } else {
-    out.text = report::FormatEvaluation(e);
-    if (emitted.flights) out.text += "\n" + FormatFlightVerification(*emitted.flights) + "\n";
-    if (emitted.corner_flights) out.text += FormatCornerVerification(*emitted.corner_flights) + "\n";
-    for (const auto& l : s.loops) {
-      std::string stages;
-      for (std::size_t k = 1; k < l.result.stages.size(); ++k) {
-        const auto& st = l.result.stages[k];
-        stages += fmt::format("{}{:.4g}{}", k == 1 ? ", lexicographic stages (worst free goal): " : " -> ",
-                              st.worst_free, st.accepted ? "" : " (rejected)");
-      }
-      out.text += fmt::format("{}: {} starts, best {}, certified worst soft {:.4g}{}, {:.2f} s{}\n",
-                              l.loop, l.result.starts.size(), l.result.best_start,
-                              l.result.certified.worst_soft, stages, l.seconds,
-                              l.result.feasible ? "" : ", INFEASIBLE");
-      if (!l.robust_rounds.empty()) {
-        const design::RobustRound& last = l.robust_rounds.back();
-        out.text += fmt::format(
-            "  {} robust: {} rounds, {} parameter points ({} models), worst soft over the box "
-            "{:.4g} (searched: {:.4g} at {}){}\n",
-            l.loop, l.robust_rounds.size(), l.parameter_points.size(),
-            l.parameter_points.size() * config.design_gammas.size(), l.robust_worst,
-            last.search_worst, multicopter::FormatFactors(last.worst_point),
-            last.search_worst > (1.0 + config.uncertainty.tolerance) * last.tuned_worst
-                ? ", round cap reached" : "");
-      }
-    }
-    out.text += fmt::format("synthesis {} in {:.2f} s\n", out.feasible ? "feasible" : "INFEASIBLE",
-                            s.seconds);
-    for (const auto& l : s.loops) {
-      for (const auto& f : l.failures) out.text += "  " + l.loop + ": " + f + "\n";
-    }
-    if (s.feasible && !emitted.error.empty()) out.text += emitted.error + "\n";
-  if (s.feasible && !emitted.written && emitted.error.empty()) {
-      out.text += "the final gains fail the independent stability check:\n";
-      for (const auto& f : check_failures) out.text += "  " + f + "\n";
-    }
-    if (out.feasible) {
-      for (const auto& f : emitted.files) out.text += "wrote " + f + "\n";
-    } else {
-      out.text += "no files written: the design is not feasible\n";
-    }
+    out.text = SynthesisText(config, s, e, emitted, check_failures, out.feasible);
   }
   return out;
 }

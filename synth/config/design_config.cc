@@ -204,19 +204,11 @@ DesignConfig LoadDesignConfigString(const std::string& text, const std::string& 
   return ParseDesignConfig(io::Node::LoadString(text, name));
 }
 
-DesignConfig ParseDesignConfig(const io::Node& root) {
-  const std::string& path = root.file();
-  root.ExpectOnlyKeys({"name", "description", "requirements", "gravity", "command_filter_tau",
-                       "motor_tau", "design_gammas", "table_gammas", "loops", "airframe", "synthesis",
-                       "output", "flight_reference", "control_period", "hold_approximation",
-                       "uncertainty"});
-  DesignConfig c;
-  c.file = path;
-  c.name = root["name"].AsString();
-  const io::Node req = root["requirements"];
-  const std::filesystem::path base = std::filesystem::path(path).parent_path();
-  // One file, or a list of files whose requirements are taken together (in order; an id may
-  // appear only once over all of them).
+namespace {
+
+// requirements: one file, or a list of files whose requirements are taken together (in order;
+// an id may appear only once over all of them). Paths are relative to the configuration's folder.
+void ParseRequirementsFiles(const io::Node& req, const std::filesystem::path& base, DesignConfig& c) {
   std::vector<io::Node> req_files;
   if (req.IsSequence()) {
     if (req.size() == 0) req.Fail("expected at least one requirements file");
@@ -245,6 +237,11 @@ DesignConfig ParseDesignConfig(const io::Node& root) {
       for (auto& r : set.requirements) c.requirements.requirements.push_back(std::move(r));
     }
   }
+}
+
+// The physical and timing constants: gravity, command filter and motor lags, control period,
+// hold approximation.
+void ParsePhysicalConstants(const io::Node& root, DesignConfig& c) {
   if (const auto g = root.Optional("gravity")) {
     c.gravity = g->AsPositiveDouble();
     // The loop models use g as a gain (eq. 9: xddot = g theta); no planet has 100 m/s^2.
@@ -275,6 +272,122 @@ DesignConfig ParseDesignConfig(const io::Node& root) {
       h->Fail("expected pade1 or pade2");
     }
   }
+}
+
+// synthesis: starts, seed, lexicographic stages.
+void ParseSynthesisSection(const io::Node& s, DesignConfig& c) {
+  s.ExpectOnlyKeys({"starts", "seed", "lexicographic_stages"});
+  if (const auto st = s.Optional("starts")) {
+    const long v = st->AsInt();
+    if (v < 0 || v > 1000) st->Fail("starts must be between 0 and 1000");
+    c.starts = static_cast<int>(v);
+  }
+  if (const auto sd = s.Optional("seed")) {
+    const long v = sd->AsInt();
+    if (v < 0) sd->Fail("seed must not be negative");
+    c.seed = static_cast<std::uint64_t>(v);
+  }
+  if (const auto ls = s.Optional("lexicographic_stages")) {
+    const long v = ls->AsInt();
+    if (v < 0 || v > 20) ls->Fail("lexicographic_stages must be between 0 and 20");
+    c.lexicographic_stages = static_cast<int>(v);
+  }
+}
+
+// output: the header and report paths (relative to base) and what a header needs.
+void ParseOutputSection(const io::Node& root, const io::Node& o, const std::filesystem::path& base,
+                        DesignConfig& c) {
+  o.ExpectOnlyKeys({"header", "report"});
+  auto resolve = [&](const char* key) {
+    const io::Node n = o[key];
+    const std::string rel = n.AsString();
+    if (rel.empty()) n.Fail("empty path");
+    const std::filesystem::path p = (base / rel).lexically_normal();
+    std::error_code ec;
+    if (std::filesystem::is_directory(p, ec) || !p.has_filename()) {
+      n.Fail("names a folder, not a file");
+    }
+    return p.string();
+  };
+  if (o.Has("header")) c.header_path = resolve("header");
+  if (o.Has("report")) c.report_path = resolve("report");
+  if (o.Has("header")) {
+    // What the header generator needs, checked here so that the error names the key.
+    if (!IsCppIdentifier(c.name)) {
+      root["name"].Fail("expected a C++ identifier (with output.header it names the "
+                        "header's namespace ftc_generated::NAME)");
+    }
+    if (!c.has_airframe) o["header"].Fail("a header needs an airframe: add the key 'airframe'");
+    CheckAirframeForHeader(root["airframe"], c.airframe);
+  }
+  if (o.Has("header") && o.Has("report") && c.header_path == c.report_path) {
+    o["report"].Fail("the report would overwrite the header (same path)");
+  }
+}
+
+// One entry of loops: name, degree, fixed coefficients, start values.
+LoopConfig ParseLoop(const io::Node& l, double gravity, std::set<std::string>& names) {
+  l.ExpectOnlyKeys({"name", "degree", "fixed", "initial"});
+  LoopConfig loop;
+  const io::Node name = l["name"];
+  loop.name = name.AsString();
+  if (!multicopter::ParseLoopKind(loop.name, &loop.kind)) {
+    name.Fail("unknown loop (expected x_pitch, y_roll, z or psi)");
+  }
+  if (!names.insert(loop.name).second) name.Fail("duplicate loop");
+  const io::Node degree = l["degree"];
+  const long d = degree.AsInt();
+  if (d < 0 || d > 6) degree.Fail("degree must be between 0 and 6");
+  loop.degree = static_cast<int>(d);
+  loop.gain_names = multicopter::LoopGainNames(loop.kind);
+  if (const auto fixed = l.Optional("fixed")) {
+    if (!fixed->IsSequence()) fixed->Fail("expected a list of fixed coefficients");
+    std::set<int> powers;
+    for (std::size_t k = 0; k < fixed->size(); ++k) {
+      const io::Node f = fixed->At(k);
+      FixedCoefficient fc = ParseFixed(f, loop, gravity);
+      if (!powers.insert(fc.power).second) f["power"].Fail("power fixed twice");
+      loop.fixed.push_back(std::move(fc));
+    }
+  }
+  if (const auto init = l.Optional("initial")) {
+    if (!init->IsSequence() || init->size() == 0 ||
+        static_cast<int>(init->size()) > loop.degree + 1) {
+      init->Fail("expected 1 to degree + 1 rows of start values");
+    }
+    for (std::size_t k = 0; k < init->size(); ++k) {
+      const io::Node row = init->At(k);
+      const std::vector<double> v = row.AsVector();
+      if (v.size() != loop.gain_names.size()) {
+        row.Fail("expected " + std::to_string(loop.gain_names.size()) + " values");
+      }
+      for (std::size_t j = 0; j < v.size(); ++j) {
+        if (!(std::fabs(v[j]) <= kMaxGainMagnitude)) {
+          row.At(j).Fail("a start value must be at most 1e6 in magnitude");
+        }
+      }
+      loop.initial.push_back(
+          Eigen::Map<const Eigen::RowVectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+    }
+  }
+  return loop;
+}
+
+}  // namespace
+
+DesignConfig ParseDesignConfig(const io::Node& root) {
+  const std::string& path = root.file();
+  root.ExpectOnlyKeys({"name", "description", "requirements", "gravity", "command_filter_tau",
+                       "motor_tau", "design_gammas", "table_gammas", "loops", "airframe", "synthesis",
+                       "output", "flight_reference", "control_period", "hold_approximation",
+                       "uncertainty"});
+  DesignConfig c;
+  c.file = path;
+  c.name = root["name"].AsString();
+  const io::Node req = root["requirements"];
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  ParseRequirementsFiles(req, base, c);
+  ParsePhysicalConstants(root, c);
   c.design_gammas = GammaList(root["design_gammas"], false);
   c.table_gammas = {0.0, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1.0};
   if (const auto t = root.Optional("table_gammas")) c.table_gammas = GammaList(*t, true);
@@ -284,107 +397,19 @@ DesignConfig ParseDesignConfig(const io::Node& root) {
     CheckAirframeHover(*a, c.airframe, c.gravity);
     c.has_airframe = true;
   }
-  if (const auto s = root.Optional("synthesis")) {
-    s->ExpectOnlyKeys({"starts", "seed", "lexicographic_stages"});
-    if (const auto st = s->Optional("starts")) {
-      const long v = st->AsInt();
-      if (v < 0 || v > 1000) st->Fail("starts must be between 0 and 1000");
-      c.starts = static_cast<int>(v);
-    }
-    if (const auto sd = s->Optional("seed")) {
-      const long v = sd->AsInt();
-      if (v < 0) sd->Fail("seed must not be negative");
-      c.seed = static_cast<std::uint64_t>(v);
-    }
-    if (const auto ls = s->Optional("lexicographic_stages")) {
-      const long v = ls->AsInt();
-      if (v < 0 || v > 20) ls->Fail("lexicographic_stages must be between 0 and 20");
-      c.lexicographic_stages = static_cast<int>(v);
-    }
-  }
+  if (const auto s = root.Optional("synthesis")) ParseSynthesisSection(*s, c);
   if (const auto u = root.Optional("uncertainty")) c.uncertainty = ParseUncertainty(*u, c.motor_tau);
   if (const auto r = root.Optional("flight_reference")) {
     c.flight_reference = r->AsString();
     c.flight_reference_line = r->line();
     if (c.flight_reference.empty()) r->Fail("empty header name");
   }
-  if (const auto o = root.Optional("output")) {
-    o->ExpectOnlyKeys({"header", "report"});
-    auto resolve = [&](const char* key) {
-      const io::Node n = (*o)[key];
-      const std::string rel = n.AsString();
-      if (rel.empty()) n.Fail("empty path");
-      const std::filesystem::path p = (base / rel).lexically_normal();
-      std::error_code ec;
-      if (std::filesystem::is_directory(p, ec) || !p.has_filename()) {
-        n.Fail("names a folder, not a file");
-      }
-      return p.string();
-    };
-    if (o->Has("header")) c.header_path = resolve("header");
-    if (o->Has("report")) c.report_path = resolve("report");
-    if (o->Has("header")) {
-      // What the header generator needs, checked here so that the error names the key.
-      if (!IsCppIdentifier(c.name)) {
-        root["name"].Fail("expected a C++ identifier (with output.header it names the "
-                          "header's namespace ftc_generated::NAME)");
-      }
-      if (!c.has_airframe) (*o)["header"].Fail("a header needs an airframe: add the key 'airframe'");
-      CheckAirframeForHeader(root["airframe"], c.airframe);
-    }
-    if (o->Has("header") && o->Has("report") && c.header_path == c.report_path) {
-      (*o)["report"].Fail("the report would overwrite the header (same path)");
-    }
-  }
+  if (const auto o = root.Optional("output")) ParseOutputSection(root, *o, base, c);
   const io::Node loops = root["loops"];
   if (!loops.IsSequence() || loops.size() == 0) loops.Fail("expected a non-empty list of loops");
   std::set<std::string> names;
   for (std::size_t i = 0; i < loops.size(); ++i) {
-    const io::Node l = loops.At(i);
-    l.ExpectOnlyKeys({"name", "degree", "fixed", "initial"});
-    LoopConfig loop;
-    const io::Node name = l["name"];
-    loop.name = name.AsString();
-    if (!multicopter::ParseLoopKind(loop.name, &loop.kind)) {
-      name.Fail("unknown loop (expected x_pitch, y_roll, z or psi)");
-    }
-    if (!names.insert(loop.name).second) name.Fail("duplicate loop");
-    const io::Node degree = l["degree"];
-    const long d = degree.AsInt();
-    if (d < 0 || d > 6) degree.Fail("degree must be between 0 and 6");
-    loop.degree = static_cast<int>(d);
-    loop.gain_names = multicopter::LoopGainNames(loop.kind);
-    if (const auto fixed = l.Optional("fixed")) {
-      if (!fixed->IsSequence()) fixed->Fail("expected a list of fixed coefficients");
-      std::set<int> powers;
-      for (std::size_t k = 0; k < fixed->size(); ++k) {
-        const io::Node f = fixed->At(k);
-        FixedCoefficient fc = ParseFixed(f, loop, c.gravity);
-        if (!powers.insert(fc.power).second) f["power"].Fail("power fixed twice");
-        loop.fixed.push_back(std::move(fc));
-      }
-    }
-    if (const auto init = l.Optional("initial")) {
-      if (!init->IsSequence() || init->size() == 0 ||
-          static_cast<int>(init->size()) > loop.degree + 1) {
-        init->Fail("expected 1 to degree + 1 rows of start values");
-      }
-      for (std::size_t k = 0; k < init->size(); ++k) {
-        const io::Node row = init->At(k);
-        const std::vector<double> v = row.AsVector();
-        if (v.size() != loop.gain_names.size()) {
-          row.Fail("expected " + std::to_string(loop.gain_names.size()) + " values");
-        }
-        for (std::size_t j = 0; j < v.size(); ++j) {
-          if (!(std::fabs(v[j]) <= kMaxGainMagnitude)) {
-            row.At(j).Fail("a start value must be at most 1e6 in magnitude");
-          }
-        }
-        loop.initial.push_back(
-            Eigen::Map<const Eigen::RowVectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
-      }
-    }
-    c.loops.push_back(std::move(loop));
+    c.loops.push_back(ParseLoop(loops.At(i), c.gravity, names));
   }
   return c;
 }

@@ -182,32 +182,12 @@ bool IsControllable(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double t
   return true;
 }
 
-PolePlacementResult PlacePoles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                               const Eigen::VectorXcd& poles) {
-  return PlacePoles(A, B, poles, PolePlacementOptions{});
-}
+namespace {
 
-PolePlacementResult PlacePoles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                               const Eigen::VectorXcd& poles,
-                               const PolePlacementOptions& options) {
-  Check(A, B, poles);
-  const Eigen::Index n = A.rows();
-  const Eigen::Index m = B.cols();
-  PolePlacementResult result;
-  if (n == 0) {
-    result.K = Eigen::MatrixXd::Zero(m, 0);
-    result.achieved_poles = Eigen::VectorXcd(0);
-    result.max_relative_error = 0.0;
-    result.eigenvector_condition = 1.0;
-    result.converged = true;
-    return result;
-  }
-
-  std::vector<Slot> slots = MakeSlots(poles);
-
-  // The factorisation of B via its SVD: B = [U0 U1] [Z; 0], Z = S_r V_r^T.
-  Eigen::JacobiSVD<Eigen::MatrixXd> svdB(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::VectorXd& sB = svdB.singularValues();
+// rank(B) from its singular values sB, after checking that (A, B) is controllable and that no
+// pole is repeated more than rank(B) times (throws std::invalid_argument otherwise).
+Eigen::Index CheckPlaceable(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                            const Eigen::VectorXd& sB, const std::vector<Slot>& slots) {
   Eigen::Index r = 0;
   while (r < sB.size() && sB(r) > kControllabilityTol * sB(0)) ++r;
   if (r == 0) throw std::invalid_argument("PlacePoles: B = 0, (A, B) is not controllable");
@@ -228,9 +208,13 @@ PolePlacementResult PlacePoles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
       }
     }
   }
-  const Eigen::MatrixXd U0 = svdB.matrixU().leftCols(r);
-  const Eigen::MatrixXd U1 = svdB.matrixU().rightCols(n - r);
+  return r;
+}
 
+// Each slot's S_j, an orthonormal basis of the eigenvectors that an input can give lambda_j.
+void EigenvectorSpaces(const Eigen::MatrixXd& A, const Eigen::MatrixXd& U1, Eigen::Index r,
+                       std::vector<Slot>& slots) {
+  const Eigen::Index n = A.rows();
   // S_j = null(U1^T (A - lambda_j I)) : the trailing r columns of the unitary
   // factor of a full QR of its conjugate transpose (A - lambda_j I)^H U1, which has full
   // column rank n - r because (A, B) is controllable.
@@ -245,7 +229,10 @@ PolePlacementResult PlacePoles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
     const Eigen::MatrixXcd tail = Eigen::MatrixXcd::Identity(n, n).rightCols(r);
     s.S = qr.householderQ() * tail;
   }
+}
 
+Eigen::MatrixXd InitialEigenvectors(const std::vector<Slot>& slots, Eigen::Index n,
+                                   Eigen::Index r) {
   // Initial X: column c = (cluster + occurrence) mod r of S_j, so repeated poles start from
   // different (orthonormal) basis vectors. A pair lambda = a + jb with eigenvector x stores
   // [Re x, Im x]; x = S z with ||z|| = 1, hence ||Re x||^2 + ||Im x||^2 = 1.
@@ -260,7 +247,13 @@ PolePlacementResult PlacePoles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
       Xr.col(s.col) = x.real().normalized();
     }
   }
+  return Xr;
+}
 
+// Improves Xr in place; sets result.sweeps and result.converged.
+void KnvSweeps(const std::vector<Slot>& slots, Eigen::Index r,
+               const PolePlacementOptions& options, Eigen::MatrixXd& Xr,
+               PolePlacementResult& result) {
   // KNV method 0 sweeps. With r = 1 every S_j is one-dimensional: X is determined (up to the
   // scaling of its columns) and there is nothing to optimise.
   double logdet = LogAbsDet(Xr);
@@ -310,7 +303,14 @@ PolePlacementResult PlacePoles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
       break;
     }
   }
+}
 
+// The closed-loop matrix with eigenvectors Xr; sets result.eigenvector_condition and throws
+// std::runtime_error when the eigenvector matrix is numerically singular.
+Eigen::MatrixXd ClosedLoopFromEigenvectors(const std::vector<Slot>& slots,
+                                           const Eigen::MatrixXd& Xr,
+                                           PolePlacementResult& result) {
+  const Eigen::Index n = Xr.rows();
   // Closed-loop eigenvector matrix with unit columns (complex), its condition number.
   Eigen::MatrixXcd Xc(n, n);
   Eigen::MatrixXd Lr = Eigen::MatrixXd::Zero(n, n);  // real block-diagonal Lambda
@@ -343,14 +343,11 @@ PolePlacementResult PlacePoles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
 
   // A_cl = Xr Lr Xr^{-1}, computed as A_cl^T = Xr^{-T} (Xr Lr)^T.
   const Eigen::MatrixXd XL = Xr * Lr;
-  const Eigen::MatrixXd Acl =
-      Eigen::PartialPivLU<Eigen::MatrixXd>(Xr.transpose()).solve(XL.transpose()).transpose();
-  // K = Z^+ U0^T (A - A_cl) with Z^+ = V_r S_r^{-1} (KNV Theorem 1).
-  const Eigen::MatrixXd F = U0.transpose() * (A - Acl);
-  result.K = svdB.matrixV().leftCols(r) * (sB.head(r).cwiseInverse().asDiagonal() * F);
+  return Eigen::PartialPivLU<Eigen::MatrixXd>(Xr.transpose()).solve(XL.transpose()).transpose();
+}
 
-  // Achieved poles and the greedy matching against the requested ones.
-  result.achieved_poles = Poles(Eigen::MatrixXd(A - B * result.K));
+// The largest relative error of a greedy matching of the achieved to the requested poles.
+double MaxMatchedRelativeError(const Eigen::VectorXcd& achieved, const std::vector<Slot>& slots) {
   std::vector<cd> requested;
   for (const Slot& s : slots) {
     requested.push_back(s.lambda);
@@ -366,7 +363,7 @@ PolePlacementResult PlacePoles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
       if (used_r[i]) continue;
       for (std::size_t j = 0; j < nn; ++j) {
         if (used_a[j]) continue;
-        const double d = std::abs(result.achieved_poles(static_cast<Eigen::Index>(j)) -
+        const double d = std::abs(achieved(static_cast<Eigen::Index>(j)) -
                                   requested[i]) / Scale(requested[i]);
         if (d < best) best = d, bi = i, bj = j;
       }
@@ -374,7 +371,54 @@ PolePlacementResult PlacePoles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
     used_r[bi] = used_a[bj] = true;
     max_err = std::max(max_err, best);
   }
-  result.max_relative_error = max_err;
+  return max_err;
+}
+
+}  // namespace
+
+PolePlacementResult PlacePoles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                               const Eigen::VectorXcd& poles) {
+  return PlacePoles(A, B, poles, PolePlacementOptions{});
+}
+
+PolePlacementResult PlacePoles(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                               const Eigen::VectorXcd& poles,
+                               const PolePlacementOptions& options) {
+  Check(A, B, poles);
+  const Eigen::Index n = A.rows();
+  const Eigen::Index m = B.cols();
+  PolePlacementResult result;
+  if (n == 0) {
+    result.K = Eigen::MatrixXd::Zero(m, 0);
+    result.achieved_poles = Eigen::VectorXcd(0);
+    result.max_relative_error = 0.0;
+    result.eigenvector_condition = 1.0;
+    result.converged = true;
+    return result;
+  }
+
+  std::vector<Slot> slots = MakeSlots(poles);
+
+  // The factorisation of B via its SVD: B = [U0 U1] [Z; 0], Z = S_r V_r^T.
+  Eigen::JacobiSVD<Eigen::MatrixXd> svdB(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::VectorXd& sB = svdB.singularValues();
+  const Eigen::Index r = CheckPlaceable(A, B, sB, slots);
+  const Eigen::MatrixXd U0 = svdB.matrixU().leftCols(r);
+  const Eigen::MatrixXd U1 = svdB.matrixU().rightCols(n - r);
+
+  EigenvectorSpaces(A, U1, r, slots);
+
+  Eigen::MatrixXd Xr = InitialEigenvectors(slots, n, r);
+  KnvSweeps(slots, r, options, Xr, result);
+  const Eigen::MatrixXd Acl = ClosedLoopFromEigenvectors(slots, Xr, result);
+
+  // K = Z^+ U0^T (A - A_cl) with Z^+ = V_r S_r^{-1} (KNV Theorem 1).
+  const Eigen::MatrixXd F = U0.transpose() * (A - Acl);
+  result.K = svdB.matrixV().leftCols(r) * (sB.head(r).cwiseInverse().asDiagonal() * F);
+
+  // Achieved poles and the greedy matching against the requested ones.
+  result.achieved_poles = Poles(Eigen::MatrixXd(A - B * result.K));
+  result.max_relative_error = MaxMatchedRelativeError(result.achieved_poles, slots);
   return result;
 }
 
