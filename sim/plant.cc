@@ -17,19 +17,14 @@ Plant::Plant(const AirframeParams& af, const PlantOptions& opt)
   trig_ = TrigOf(x_.euler);
 }
 
-double Plant::hover_speed() const { return std::sqrt(m_ * af_.gravity / (af_.n * af_.kt)); }
+double Plant::HoverSpeed() const { return std::sqrt(m_ * af_.gravity / (af_.n * af_.kt)); }
 
 void Plant::SetHover(const double (&pos)[3], double yaw) {
   x_ = PlantState{};
   for (int k = 0; k < 3; ++k) x_.pos[k] = pos[k];
   x_.euler[2] = yaw;
-  const double w = hover_speed();
+  const double w = HoverSpeed();
   for (int i = 0; i < af_.n; ++i) x_.w[i] = w;
-  trig_ = TrigOf(x_.euler);
-}
-
-void Plant::set_state(const PlantState& s) {
-  x_ = s;
   trig_ = TrigOf(x_.euler);
 }
 

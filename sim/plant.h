@@ -90,7 +90,6 @@ class Plant {
   /// with equal thrusts (the exact equilibrium when the rotor moments cancel, e.g. symmetric
   /// layouts; otherwise it is only the starting point).
   void SetHover(const double (&pos)[3], double yaw);
-  void set_state(const PlantState& s);
   const PlantState& state() const { return x_; }
 
   /// One RK4 step of length h with the rotor speed commands `cmd` (n values, rad/s), the LAE of
@@ -108,10 +107,10 @@ class Plant {
   const AirframeParams& airframe() const { return af_; }
   double mass() const { return m_; }
   const double (&inertia() const)[3] { return I_; }
-  double hover_speed() const;
+  double HoverSpeed() const;
   /// cos(phi) cos(theta) of the current state, the cosine of TiltAngle(state().euler) (the
   /// same product of std::cos values, kept from the last step).
-  double cos_tilt() const { return trig_.c[0] * trig_.c[1]; }
+  double CosTilt() const { return trig_.c[0] * trig_.c[1]; }
 
  private:
   /// sin and cos of the three Euler angles of a stage.

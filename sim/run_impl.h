@@ -31,7 +31,7 @@ inline PlantOptions PlantOptionsFor(const Scenario& sc) {
 // The controller's configuration: period, MRAC, and where the LAE comes from.
 inline ControllerConfig<double> ControllerConfigFor(const Scenario& sc) {
   ControllerConfig<double> cfg;
-  cfg.dt = sc.step_s * sc.control_decimation();
+  cfg.dt = sc.step_s * sc.ControlDecimation();
   cfg.mrac_enabled = sc.controller == ControllerKind::kFtcMrac;
   if (sc.controller == ControllerKind::kNominal) {
     cfg.fdd = FddMode::kExternal;  // LAE stays 0: gains at LVE = 0, nominal allocation
@@ -195,7 +195,7 @@ RunResult RunWithValues(const Scenario& sc, const RunOptions& opt, const AF& val
                         const std::string& name) {
   constexpr int N = AF::kNumRotors;
   Plant plant(AirframeParams::From(values, name), run_detail::PlantOptionsFor(sc));
-  const int dec = sc.control_decimation();
+  const int dec = sc.ControlDecimation();
   const double h = sc.step_s;
   const bool nominal = sc.controller == ControllerKind::kNominal;
   const bool feed_true_lae = !nominal && sc.fdd == FddSource::kTrueLae;
@@ -230,7 +230,7 @@ RunResult RunWithValues(const Scenario& sc, const RunOptions& opt, const AF& val
     const PlantState& x = plant.state();
     double pr[3];
     sc.reference.At(t, pr);
-    if (metrics.Observe(t, x, plant.cos_tilt(), pr)) break;
+    if (metrics.Observe(t, x, plant.CosTilt(), pr)) break;
     if (k == steps) break;
 
     // True faults over [t, t + h).

@@ -68,7 +68,7 @@ void WindSpec::ForceAt(double t, double (&f)[3]) const {
   for (int k = 0; k < 3; ++k) f[k] = force_n[k] * s;
 }
 
-int Scenario::control_decimation() const {
+int Scenario::ControlDecimation() const {
   return static_cast<int>(std::lround(control_period_s / step_s));
 }
 

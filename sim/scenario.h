@@ -92,7 +92,7 @@ struct Scenario {
   double recovery_tolerance_m = 0.1;
   double recovery_hold_s = 1.0;  ///< error must stay within tolerance this long before the end
 
-  int control_decimation() const;
+  int ControlDecimation() const;
   double FirstFaultTime() const;  ///< earliest onset; 0 without faults
   double LastFaultTime() const;   ///< latest onset + ramp; 0 without faults
   /// LAE of every rotor at time t (n values).

@@ -66,11 +66,6 @@ void GainSurface::FixCoefficient(int power, const Eigen::MatrixXd& value) {
   RebuildSlots();
 }
 
-bool GainSurface::IsFixed(int power, int row, int col) const {
-  CheckIndex(power, row, col);
-  return fixed_[static_cast<std::size_t>(power)](row, col);
-}
-
 void GainSurface::RebuildSlots() {
   slots_.clear();
   for (int j = 0; j <= degree_; ++j) {

@@ -57,7 +57,6 @@ class GainSurface {
   // Fixes (or frees) one entry; a fixed entry keeps its current value.
   void SetFixed(int power, int row, int col, bool fixed);
   void FixCoefficient(int power, const Eigen::MatrixXd& value);
-  bool IsFixed(int power, int row, int col) const;
 
   int NumFree() const { return static_cast<int>(slots_.size()); }
   const std::vector<Slot>& FreeSlots() const { return slots_; }

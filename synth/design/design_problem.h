@@ -41,7 +41,8 @@ struct LoopDesign {
   }
 };
 
-// The default frequency grid of the goals: 30 points per decade over [1e-3, 1e4] rad/s.
+// The default frequency grid of the goals: 10 points per decade over [1e-3, 1e4] rad/s (71
+// log-spaced points).
 std::vector<double> DefaultFrequencyGrid();
 
 // Builds the models and goals of one loop of a configuration at the nominal airframe (the

@@ -12,8 +12,6 @@
 
 namespace ftc::tuner {
 
-const char* SolverName(Solver s) { return s == Solver::kSlsqp ? "slsqp" : "ipopt"; }
-
 namespace {
 
 // Evaluates the epigraph, caches the last point (solvers ask for objective and constraints

@@ -20,7 +20,6 @@
 namespace ftc::tuner {
 
 enum class Solver { kSlsqp, kIpopt };
-const char* SolverName(Solver s);
 
 struct InnerOptions {
   Solver solver = Solver::kSlsqp;

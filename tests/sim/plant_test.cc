@@ -40,11 +40,11 @@ TEST(Plant, HoverIsAnEquilibriumWithTrueMass) {
       Plant p(af, po);
       p.SetHover({0.3, -0.2, 1.0}, 0.4);
       // Independent: n k_T w^2 = m g.
-      EXPECT_NEAR(af.n * af.kt * p.hover_speed() * p.hover_speed(), af.mass * mass_scale * af.gravity,
+      EXPECT_NEAR(af.n * af.kt * p.HoverSpeed() * p.HoverSpeed(), af.mass * mass_scale * af.gravity,
                   1e-12);
       const PlantState x0 = p.state();
       double cmd[kMaxRotors], lae[kMaxRotors] = {};
-      for (int i = 0; i < af.n; ++i) cmd[i] = p.hover_speed();
+      for (int i = 0; i < af.n; ++i) cmd[i] = p.HoverSpeed();
       for (int k = 0; k < 2000; ++k) p.Step(cmd, lae, {0, 0, 0}, 1e-3);
       EXPECT_LT(MaxAbsDiff(p.state(), x0, af.n), 1e-9) << af.name << " mass x" << mass_scale;
     }
@@ -165,7 +165,7 @@ TEST(Plant, Rk4ConvergesAtFourthOrder) {
     Plant p(af, po);
     p.SetHover({0, 0, 10}, 0.3);
     double cmd[kMaxRotors], lae[kMaxRotors] = {0.1, 0, 0.3, 0, 0, 0.2};
-    for (int i = 0; i < af.n; ++i) cmd[i] = p.hover_speed() * (1.0 + 0.03 * i);
+    for (int i = 0; i < af.n; ++i) cmd[i] = p.HoverSpeed() * (1.0 + 0.03 * i);
     const int n = static_cast<int>(std::lround(0.4 / h));
     for (int k = 0; k < n; ++k) p.Step(cmd, lae, {0.2, -0.1, 0}, h);
     return p.state();
@@ -205,7 +205,7 @@ TEST(Plant, MotorLagIsFirstOrder) {
   po.tau_down = 0.025;
   Plant p(af, po);
   p.SetHover({0, 0, 100}, 0.0);
-  const double w0 = p.hover_speed();
+  const double w0 = p.HoverSpeed();
   double cmd[kMaxRotors], lae[kMaxRotors] = {};
   for (int i = 0; i < 6; ++i) cmd[i] = i < 3 ? w0 + 100.0 : w0 - 100.0;
   const double h = 1e-3;
@@ -235,7 +235,7 @@ TEST(Plant, StepIsRk4OnTheDerivative) {
   p.SetHover({0, 0, 10}, 0.3);
   const Plant ref_plant(af, po);
   double cmd[kMaxRotors], lae[kMaxRotors] = {0.1, 0, 0.3, 0, 0, 0.2}, tgt[kMaxRotors];
-  for (int i = 0; i < af.n; ++i) cmd[i] = p.hover_speed() * (1.0 + 0.03 * i);
+  for (int i = 0; i < af.n; ++i) cmd[i] = p.HoverSpeed() * (1.0 + 0.03 * i);
   ref_plant.Targets(cmd, lae, tgt);
   const double force[3] = {0.2, -0.1, 0};
   const double h = 1e-3;
