@@ -57,3 +57,14 @@ using Airframes = std::tuple<
 # Separate program: it replaces the global operator new to count allocations inside step().
 ftc_runtime_test(runtime_property_test property_test.cc)
 target_include_directories(runtime_property_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+
+# The embedded discipline on a Cortex-M4F (runtime/README.md, "Cortex-M4F build check"): one
+# step with generated/hexa.hpp and float, built with arm-none-eabi-g++; sizes printed, fails if
+# the step allocates, throws or uses double precision. Skipped (not failed) when the cross
+# compiler is not installed.
+add_test(NAME runtime_m4f_step
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/m4f
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/m4f/m4f_check.cmake)
+set_tests_properties(runtime_m4f_step PROPERTIES TIMEOUT 300 LABELS runtime
+                     SKIP_REGULAR_EXPRESSION "M4F check skipped")
