@@ -1,5 +1,5 @@
 # Tests mirror the source tree: tests/lti for synth/lti, tests/io for synth/io, ...
-# ftc_add_test(NAME [ONE_CTEST] SOURCES... LIBS ...): cmake/ftc_helpers.cmake.
+# ftc_add_test(NAME [ONE_CTEST] SOURCES... LIBS ...): the top-level CMakeLists.txt.
 
 add_subdirectory(parallel)
 add_subdirectory(lti)

@@ -1,6 +1,9 @@
 # User input and machine output: location-aware YAML/JSON reading, InputError, JSON writer.
+# InputError alone: standard library only, so that the plot writer (synth/plot) can report a bad
+# output folder without depending on the rest of io (lti, Eigen, yaml-cpp).
+ftc_add_library(input_error input_error.cc)
+
 ftc_add_library(io
-  input_error.cc
   yaml_node.cc
   json.cc
   system_file.cc
@@ -8,4 +11,4 @@ ftc_add_library(io
   cpp_identifier.cc
   exit_codes.cc
 )
-target_link_libraries(ftc_io PUBLIC ftc::lti yaml-cpp Eigen3::Eigen)
+target_link_libraries(ftc_io PUBLIC ftc::input_error ftc::lti yaml-cpp Eigen3::Eigen)

@@ -24,7 +24,7 @@ foreach(config ${ftc_cli_generated_CONFIG_NAMES})
                    -DEXPECTED=${header}
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated_check/${config}
                    -DTHREADS=2
-                   -P ${PROJECT_SOURCE_DIR}/cmake/generated_headers.cmake)
+                   -P ${PROJECT_SOURCE_DIR}/codegen/generated_headers.cmake)
   set_tests_properties(generated_${config}_up_to_date PROPERTIES TIMEOUT 600
                        FIXTURES_SETUP generated_${config}_run)
   # Determinism (docs/decisions.md): a second run with one thread gives the same header and
@@ -41,7 +41,7 @@ foreach(config ${ftc_cli_generated_CONFIG_NAMES})
                    -DFIRST=${CMAKE_CURRENT_BINARY_DIR}/generated_check/${config}
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated_check/${config}_threads1
                    -DTHREADS=1
-                   -P ${PROJECT_SOURCE_DIR}/cmake/generated_headers.cmake)
+                   -P ${PROJECT_SOURCE_DIR}/codegen/generated_headers.cmake)
   set_tests_properties(generated_${config}_deterministic PROPERTIES TIMEOUT 600
                        FIXTURES_REQUIRED generated_${config}_run)
 endforeach()

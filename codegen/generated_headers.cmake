@@ -1,5 +1,5 @@
 # Regenerates the committed headers of generated/ and compares them, byte for byte, in one of
-# four modes (the list of headers: generated/manifest.txt, read by cmake/ftc_generated.cmake):
+# four modes (the list of headers: generated/manifest.txt, read by codegen/ftc_generated.cmake):
 #
 #   MODE=update         the ftccodegen lines: rewrite generated/NAME.hpp (the
 #                       regenerate_generated_headers target; review the diff, then commit)
