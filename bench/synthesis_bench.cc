@@ -115,7 +115,9 @@ BENCHMARK(BM_XPitchGrid)->Arg(36)->Arg(71)->Arg(141)->Arg(281)->Unit(benchmark::
 // Robust tuning (synth/design/robust.h): the x-pitch loop of models/hexa.yaml (17 fault levels,
 // motor lag) with d = range(0) uncertain parameters that change it (inertia_yy [0.8, 1.5], then
 // thrust_coefficient [0.9, 1.1], then motor_tau [0.5, 2]: 1 + 2^d starting parameter points)
-// and at most range(1) rounds after the first; one thread. Counters: the parameter points and
+// and at most range(1) rounds after the first, starting from the nominal and the corners
+// (range(2) = 0) or from the nominal alone (range(2) = 1: `search: {initial: nominal}`, where
+// the rounds add the worst points one at a time); one thread. Counters: the parameter points and
 // models of the last round, the rounds run, the searches' evaluations and the worst values.
 void BM_RobustSynthesis(benchmark::State& state) {
   using ftc::multicopter::UncertainParameter;
@@ -128,6 +130,7 @@ void BM_RobustSynthesis(benchmark::State& state) {
   const double bounds[][2] = {{0.8, 1.5}, {0.9, 1.1}, {0.5, 2.0}};
   for (int i = 0; i < d; ++i) config.uncertainty.ranges.push_back({order[i], bounds[i][0], bounds[i][1]});
   config.uncertainty.rounds = static_cast<int>(state.range(1));
+  config.uncertainty.start_from_corners = state.range(2) == 0;
   ftc::tuner::TunerOptions options = OptionsOf(config);
   options.threads = 1;
   ftc::design::LoopSynthesis last;
@@ -148,12 +151,15 @@ void BM_RobustSynthesis(benchmark::State& state) {
   state.counters["box_worst"] = last.robust_worst;
 }
 BENCHMARK(BM_RobustSynthesis)
-    ->Args({0, 0})
-    ->Args({1, 0})
-    ->Args({1, 3})
-    ->Args({2, 0})
-    ->Args({2, 3})
-    ->Args({3, 3})
+    ->Args({0, 0, 0})
+    ->Args({1, 0, 0})
+    ->Args({1, 3, 0})
+    ->Args({2, 0, 0})
+    ->Args({2, 3, 0})
+    ->Args({3, 3, 0})
+    ->Args({1, 3, 1})
+    ->Args({2, 3, 1})
+    ->Args({3, 3, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
