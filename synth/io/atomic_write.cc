@@ -22,7 +22,11 @@ void WriteFileAtomically(const std::string& path, const std::string& text) {
   const std::filesystem::path target(path);
   std::filesystem::path dir = target.parent_path();
   if (dir.empty()) dir = ".";
-  std::string tmpl = (dir / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
+  // The name built by appends: `"." + std::string&&` trips GCC 12's false -Wrestrict warning.
+  std::string leaf = ".";
+  leaf += target.filename().string();
+  leaf += ".tmp.XXXXXX";
+  std::string tmpl = (dir / leaf).string();
   std::vector<char> name(tmpl.begin(), tmpl.end());
   name.push_back('\0');
   const int fd = ::mkstemp(name.data());
