@@ -20,7 +20,7 @@ using CSparse = UmfpackComplexLu::SparseMatrix;
 }  // namespace
 
 SparseLowRankEigs::SparseLowRankEigs(const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& L,
-                                     const Eigen::MatrixXd& R, double sigma,
+                                     const Eigen::MatrixXd& R, std::complex<double> sigma,
                                      const SparseEigsOptions& options)
     : n_(static_cast<int>(A.rows())),
       m_(static_cast<int>(L.cols())),
@@ -30,8 +30,9 @@ SparseLowRankEigs::SparseLowRankEigs(const Eigen::SparseMatrix<double>& A, const
   if (A.rows() != A.cols() || L.rows() != A.rows() || R.cols() != A.rows() || n_ == 0) {
     throw std::invalid_argument("SparseLowRankEigs: A must be square, L nx x m, R p x nx");
   }
-  if (!std::isfinite(sigma) || options.wanted < 1 || options.krylov_dim < 1 ||
-      options.max_krylov_dim < options.krylov_dim || !(options.tolerance > 0.0)) {
+  if (!std::isfinite(sigma.real()) || !std::isfinite(sigma.imag()) || options.wanted < 1 ||
+      options.krylov_dim < 1 || options.max_krylov_dim < options.krylov_dim ||
+      !(options.tolerance > 0.0)) {
     throw std::invalid_argument("SparseLowRankEigs: bad shift or options");
   }
   // N = A - sigma I on the pattern of A plus the whole diagonal.
@@ -49,9 +50,10 @@ SparseLowRankEigs::SparseLowRankEigs(const Eigen::SparseMatrix<double>& A, const
   lu_ = std::make_unique<UmfpackComplexLu>(N);
   const std::vector<std::complex<double>> values(N.valuePtr(), N.valuePtr() + N.nonZeros());
   if (!lu_->Factor(values)) {
-    throw EvaluatedAtPole("SparseLowRankEigs: sigma = " + std::to_string(sigma) +
-                              " is an eigenvalue of A (singular sparse LU)",
-                          std::complex<double>(sigma, 0.0));
+    throw EvaluatedAtPole("SparseLowRankEigs: sigma = " + std::to_string(sigma.real()) + " + " +
+                              std::to_string(sigma.imag()) +
+                              "j is an eigenvalue of A (singular sparse LU)",
+                          sigma);
   }
   L_ = L.cast<std::complex<double>>();
   R_ = R.cast<std::complex<double>>();
@@ -76,8 +78,7 @@ SparseLowRankEigs::Arnoldi SparseLowRankEigs::Run(const Eigen::MatrixXd& K, bool
   const Eigen::MatrixXcd S = Eigen::MatrixXcd::Identity(m_, m_) + Kc * T_;
   const Eigen::PartialPivLU<Eigen::MatrixXcd> s_lu(adjoint ? Eigen::MatrixXcd(S.adjoint()) : S);
   if (m_ > 0 && !(s_lu.rcond() >= kMinCapacitanceRcond)) {
-    throw EvaluatedAtPole("SparseLowRankEigs: the shift is an eigenvalue of A + L K R",
-                          std::complex<double>(sigma_, 0.0));
+    throw EvaluatedAtPole("SparseLowRankEigs: the shift is an eigenvalue of A + L K R", sigma_);
   }
   const Eigen::MatrixXcd YK = adjoint ? Eigen::MatrixXcd(W_ * Kc.adjoint()) : Y_;
   auto op = [&](const Eigen::VectorXcd& x) -> Eigen::VectorXcd {
@@ -180,6 +181,67 @@ RightmostEigen SparseLowRankEigs::Rightmost(const Eigen::MatrixXd& K, bool with_
     }
     k = std::min({2 * k, options_.max_krylov_dim, n_});
   }
+}
+
+double SpectralRadiusBound(const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& L,
+                           const Eigen::MatrixXd& R, const Eigen::MatrixXd& K) {
+  double a1 = 0.0;
+  Eigen::VectorXd rows = Eigen::VectorXd::Zero(A.rows());
+  for (int j = 0; j < A.outerSize(); ++j) {
+    double c = 0.0;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) {
+      c += std::abs(it.value());
+      rows[it.row()] += std::abs(it.value());
+    }
+    a1 = std::max(a1, c);
+  }
+  const double ainf = rows.size() > 0 ? rows.maxCoeff() : 0.0;
+  return std::sqrt(a1 * ainf) + L.norm() * K.norm() * R.norm();
+}
+
+int CountWithConjugates(const std::vector<ShiftedEigenvalue>& found) {
+  int count = 0;
+  for (const ShiftedEigenvalue& f : found) count += f.value.imag() != 0.0 ? 2 : 1;
+  return count;
+}
+
+std::vector<ShiftedEigenvalue> ScanRightEigenvalues(
+    const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& L, const Eigen::MatrixXd& R,
+    const Eigen::MatrixXd& K, double sigma, double radius, double threshold,
+    const SparseEigsOptions& options, int per_decade, int stop_after) {
+  if (per_decade < 1 || !std::isfinite(sigma) || !(radius >= 0.0)) {
+    throw std::invalid_argument("ScanRightEigenvalues: bad shift, radius or per_decade");
+  }
+  std::vector<ShiftedEigenvalue> found;
+  // A value near the real axis (|Im| within the Arnoldi accuracy) is taken as real.
+  auto add = [&](std::complex<double> lambda, std::complex<double> shift) {
+    const double scale = std::max(1.0, std::abs(lambda));
+    if (std::abs(lambda.imag()) <= 1e-9 * scale) lambda.imag(0.0);
+    if (lambda.imag() < 0.0) lambda = std::conj(lambda);
+    for (const ShiftedEigenvalue& f : found) {
+      if (std::abs(f.value - lambda) <= 1e-6 * scale) return;
+    }
+    found.push_back({lambda, shift});
+  };
+  auto done = [&] { return stop_after > 0 && CountWithConjugates(found) >= stop_after; };
+  auto visit = [&](std::complex<double> shift) {
+    try {
+      const SparseLowRankEigs eigs(A, L, R, shift, options);
+      for (const std::complex<double>& l : eigs.Rightmost(K, false).nearest) {
+        if (l.real() > threshold) add(l, shift);
+      }
+    } catch (const EvaluatedAtPole&) {
+    }
+  };
+  visit(sigma);
+  const double base = std::max(std::abs(sigma), 1.0);
+  for (int k = 0; !done(); ++k) {
+    const double w = base * std::pow(10.0, static_cast<double>(k) / per_decade);
+    if (w > radius) break;
+    visit(std::complex<double>(sigma, w));
+    if (!done()) visit(std::complex<double>(sigma + w, 0.0));
+  }
+  return found;
 }
 
 }  // namespace ftc::lti

@@ -1,7 +1,8 @@
 #pragma once
 // Eigenvalues of a large sparse matrix with a low-rank update, A_cl = A + L K R (A nx x nx
-// sparse, L nx x m, R p x nx, K m x p dense and small), nearest a real shift sigma, by
-// shift-invert Arnoldi around one sparse LU of A - sigma I that does not depend on K:
+// sparse, L nx x m, R p x nx, K m x p dense and small), nearest a shift sigma (real or
+// complex), by shift-invert Arnoldi around one sparse LU of A - sigma I that does not depend
+// on K:
 //
 //   Op = (A_cl - sigma I)^{-1} = N^{-1} - Y (I + K T)^{-1} K R N^{-1},
 //        N = A - sigma I,  Y = N^{-1} L,  T = R Y     (Sherman-Morrison-Woodbury),
@@ -10,7 +11,8 @@
 // so a new K costs an m x m solve per application and no factorisation (the factorisation, Y
 // and W are made once in the constructor: m + p solves). Eigenvalues theta of Op are
 // 1 / (lambda - sigma) for the eigenvalues lambda of A_cl, so the largest |theta| are the
-// lambda nearest sigma; with sigma to the right of the spectrum they are the rightmost.
+// lambda nearest sigma; with a real sigma to the right of the spectrum they are the rightmost
+// of those near the real axis.
 //
 // Method: Arnoldi with full reorthogonalisation (classical Gram-Schmidt, twice) from a fixed
 // pseudo-random start, krylov_dim steps; the `wanted` Ritz values of largest |theta| and their
@@ -22,8 +24,10 @@
 //
 // What this checks, honestly: the rightmost eigenvalue among the `wanted` eigenvalues of A_cl
 // nearest sigma, to the residual reported. An eigenvalue farther from sigma than all of those
-// (a complex pair with a large imaginary part, say) is not seen, and Arnoldi from one start
-// vector can miss an eigenvalue whose eigenvector is orthogonal to the Krylov space (not with a
+// (a complex pair with a large imaginary part, say: HF2D_IS3 under a gain that moves its
+// unstable pole to 16.1 +- 43.7j while six stable eigenvalues lie within 8 of the shift 2.58)
+// is not seen; ScanRightEigenvalues below looks for those. Arnoldi from one start vector can
+// also miss an eigenvalue whose eigenvector is orthogonal to the Krylov space (not with a
 // random start, in exact arithmetic, unless the eigenvalue is multiple). A dense eigenvalue
 // computation (lti::Poles of the summed A_cl) is the check where nx allows it.
 //
@@ -65,7 +69,8 @@ class SparseLowRankEigs {
  public:
   // Factorises A - sigma I (EvaluatedAtPole if singular, std::invalid_argument on bad sizes).
   SparseLowRankEigs(const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& L,
-                    const Eigen::MatrixXd& R, double sigma, const SparseEigsOptions& options = {});
+                    const Eigen::MatrixXd& R, std::complex<double> sigma,
+                    const SparseEigsOptions& options = {});
   ~SparseLowRankEigs();
   SparseLowRankEigs(const SparseLowRankEigs&) = delete;
   SparseLowRankEigs& operator=(const SparseLowRankEigs&) = delete;
@@ -75,7 +80,7 @@ class SparseLowRankEigs {
   // of the wrong size; EvaluatedAtPole when sigma is an eigenvalue of A_cl (singular I + K T).
   RightmostEigen Rightmost(const Eigen::MatrixXd& K, bool with_left) const;
 
-  double sigma() const { return sigma_; }
+  std::complex<double> sigma() const { return sigma_; }
   int size() const { return n_; }
 
  private:
@@ -87,11 +92,45 @@ class SparseLowRankEigs {
   Arnoldi Run(const Eigen::MatrixXd& K, bool adjoint, int k, int& solves) const;
 
   int n_, m_, p_;
-  double sigma_;
+  std::complex<double> sigma_;
   SparseEigsOptions options_;
   std::unique_ptr<UmfpackComplexLu> lu_;
   Eigen::MatrixXcd L_, R_, Y_, W_, T_;
   Eigen::VectorXcd start_;
 };
+
+// An upper bound on the modulus of every eigenvalue of A + L K R:
+//   |lambda| <= |A + L K R|_2 <= sqrt(|A|_1 |A|_inf) + |L|_F |K|_F |R|_F.
+double SpectralRadiusBound(const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& L,
+                           const Eigen::MatrixXd& R, const Eigen::MatrixXd& K);
+
+// An eigenvalue found by ScanRightEigenvalues and the shift whose Arnoldi found it.
+struct ShiftedEigenvalue {
+  std::complex<double> value;  // of a conjugate pair, the member with Im >= 0
+  std::complex<double> shift;
+};
+
+// The eigenvalues of A + L K R with real part above `threshold` among those nearest a set of
+// shifts (SparseLowRankEigs::Rightmost's `nearest` at each): sigma itself, then
+//
+//   sigma + j w_k  and  sigma + w_k,   w_k = max(|sigma|, 1) 10^(k / per_decade),  k = 0, 1, ...
+//
+// while w_k <= radius (SpectralRadiusBound: no eigenvalue lies beyond it), that is a line of
+// shifts parallel to the imaginary axis through sigma and one along the real axis right of
+// it. An eigenvalue a + jb with a near sigma is then among the nearest of the shift whose
+// w_k is within a factor 10^(1/(2 per_decade)) of b (for per_decade = 4, |w_k - b| <= 0.34 b,
+// closer than any eigenvalue on the real axis left of sigma) unless `wanted` others crowd
+// nearer. A search, not a proof: it reports what it finds, and a caller that knows the count
+// (the argument principle) can tell when something is still missing. Distinct values only
+// (conjugates and repeats within 1e-6 max(1, |lambda|) are one), in the order found; the scan
+// stops once the found values, each complex one counted with its conjugate, reach stop_after
+// (0: scan every shift). A shift that is an eigenvalue (EvaluatedAtPole) is skipped.
+std::vector<ShiftedEigenvalue> ScanRightEigenvalues(
+    const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& L, const Eigen::MatrixXd& R,
+    const Eigen::MatrixXd& K, double sigma, double radius, double threshold,
+    const SparseEigsOptions& options, int per_decade = 4, int stop_after = 0);
+
+// Each complex value counted with its conjugate.
+int CountWithConjugates(const std::vector<ShiftedEigenvalue>& found);
 
 }  // namespace ftc::lti

@@ -32,3 +32,4 @@ if(FTC_SLICOT_LIBRARY AND FTC_LAPACK_LIBRARY AND FTC_BLAS_LIBRARY)
   target_link_libraries(lti_slicot_hinf_reference PRIVATE ftc_lti_stress_systems
                         ${FTC_SLICOT_LIBRARY} ${FTC_LAPACK_LIBRARY} ${FTC_BLAS_LIBRARY} ftc_warnings)
 endif()
+ftc_add_test(lti_sparse_eigs_test SOURCES sparse_eigs_test.cc LIBS ftc::lti)
