@@ -84,20 +84,10 @@ class NyquistCount {
       }
     }
     lu_ = std::make_unique<lti::UmfpackComplexLu>(pattern);
-    b2_ = Eigen::MatrixXd(plant.B2).cast<std::complex<double>>();
-    double a1 = 0.0, ainf = 0.0;
-    Eigen::VectorXd rows = Eigen::VectorXd::Zero(n);
-    for (int j = 0; j < n; ++j) {
-      double c = 0.0;
-      for (Eigen::SparseMatrix<double>::InnerIterator it(plant.A, j); it; ++it) {
-        c += std::abs(it.value());
-        rows[it.row()] += std::abs(it.value());
-      }
-      a1 = std::max(a1, c);
-    }
-    ainf = rows.size() > 0 ? rows.maxCoeff() : 0.0;
-    a_norm_ = std::sqrt(a1 * ainf);
-    bc_norm_ = Eigen::MatrixXd(plant.B2).norm() * Eigen::MatrixXd(plant.C2).norm();
+    const Eigen::MatrixXd b2(plant.B2), c2(plant.C2);
+    b2_ = b2.cast<std::complex<double>>();
+    a_norm_ = lti::SpectralRadiusBound(plant.A, b2, c2, Eigen::MatrixXd::Zero(nu_, ny_));
+    bc_norm_ = b2.norm() * c2.norm();
     step_ = std::pow(10.0, 1.0 / per_decade);
     Sample(0.0);
     for (double w = w_low; w < w_high * step_; w *= step_) Sample(w);
@@ -206,40 +196,84 @@ class NyquistCount {
 // One start: phases 1 and 2 (header).
 class Start {
  public:
-  Start(const SparseLftPlant& plant, const SparseSofOptions& options, double sigma, double target,
-        const NyquistCount& nyquist, int index, std::function<void(const std::string&)> progress)
+  // Tracks the eigenvalues near sigma and near each of `shifts` (the open-loop scan's).
+  Start(const SparseLftPlant& plant, const SparseSofOptions& options, double sigma,
+        const std::vector<std::complex<double>>& shifts, double target, const NyquistCount& nyquist,
+        int index, std::function<void(const std::string&)> progress)
       : plant_(plant),
         o_(options),
-        eigs_(plant.A, Eigen::MatrixXd(plant.B2), Eigen::MatrixXd(plant.C2), sigma, options.eigs),
+        b2_(plant.B2),
+        c2_(plant.C2),
+        sigma_(sigma),
         nyquist_(nyquist),
         target_(target),
         index_(index),
         progress_(std::move(progress)),
         nu_(plant.nu()),
         ny_(plant.ny()) {
+    Track(sigma);
+    for (const std::complex<double>& s : shifts) Track(s);
     response_.lanczos_tolerance = options.lanczos_tolerance;
     response_.max_lanczos_iterations = options.sweep.response.max_lanczos_iterations;
     response_.dense_max_dim = options.sweep.response.dense_max_dim;
   }
 
-  // Abscissa and its gradient (phase 1's objective), +inf where the shift is a closed-loop
-  // eigenvalue.
-  ValueAt Abscissa(const Eigen::VectorXd& x) {
-    ++evaluations_;
-    try {
-      const lti::RightmostEigen e = eigs_.Rightmost(Unvec(x, nu_, ny_), true);
-      return {e.value.real(), Vec(e.gradient)};
-    } catch (const lti::EvaluatedAtPole&) {
-      return {kInf, Eigen::VectorXd::Zero(x.size())};
+  // alpha(K): the rightmost of the tracked shifts' rightmost eigenvalues (value +inf where a
+  // shift is a closed-loop eigenvalue).
+  lti::RightmostEigen Rightmost(const Eigen::VectorXd& x, bool with_left) const {
+    lti::RightmostEigen best;
+    best.value = kInf;
+    bool first = true;
+    for (const auto& e : tracked_) {
+      try {
+        lti::RightmostEigen r = e->Rightmost(Unvec(x, nu_, ny_), with_left);
+        if (first || r.value.real() > best.value.real()) best = std::move(r);
+      } catch (const lti::EvaluatedAtPole&) {
+        best = lti::RightmostEigen();
+        best.value = kInf;
+        return best;
+      }
+      first = false;
     }
+    return best;
   }
 
-  double AbscissaValue(const Eigen::VectorXd& x) const {
-    try {
-      return eigs_.Rightmost(Unvec(x, nu_, ny_), false).value.real();
-    } catch (const lti::EvaluatedAtPole&) {
-      return kInf;
+  // Abscissa and its gradient (phase 1's objective).
+  ValueAt Abscissa(const Eigen::VectorXd& x) {
+    ++evaluations_;
+    const lti::RightmostEigen e = Rightmost(x, true);
+    if (!std::isfinite(e.value.real())) return {kInf, Eigen::VectorXd::Zero(x.size())};
+    return {e.value.real(), Vec(e.gradient)};
+  }
+
+  double AbscissaValue(const Eigen::VectorXd& x) const { return Rightmost(x, false).value.real(); }
+
+  // Arnoldi is blind (alpha(K) <= target, yet the argument principle counts Z > 0 or cannot
+  // count): the scan of lti::ScanRightEigenvalues looks for the eigenvalues right of the
+  // target that no tracked shift sees, and their shifts join the tracked ones. The number of
+  // shifts added.
+  int TrackMissed(const Eigen::VectorXd& x) {
+    const Eigen::MatrixXd K = Unvec(x, nu_, ny_);
+    const int z = nyquist_.Count(K);
+    const std::vector<lti::ShiftedEigenvalue> found = lti::ScanRightEigenvalues(
+        plant_.A, b2_, c2_, K, sigma_, lti::SpectralRadiusBound(plant_.A, b2_, c2_, K), target_,
+        o_.eigs, o_.scan_per_decade, std::max(z, 0));
+    int added = 0;
+    std::string seen;
+    for (const lti::ShiftedEigenvalue& f : found) {
+      seen += fmt::format(" {:.6g}{:+.6g}j", f.value.real(), f.value.imag());
+      bool tracked = false;
+      for (const auto& e : tracked_) tracked = tracked || e->sigma() == f.shift;
+      if (!tracked && static_cast<int>(tracked_.size()) < o_.max_tracked_shifts) {
+        Track(f.shift);
+        ++added;
+      }
     }
+    Progress(
+        fmt::format("Arnoldi near the shifts sees alpha <= {:.4g}, the argument principle "
+                    "counts Z = {}: the scan found{}; {} shift(s) added, {} tracked",
+                    target_, z, found.empty() ? " nothing" : seen, added, tracked_.size()));
+    return added;
   }
 
   // Stable by the argument principle (NyquistCount) and |K_ij| <= gain_bound.
@@ -262,6 +296,12 @@ class Start {
     };
     x = run(x);
     double a = AbscissaValue(x);
+    // Eigenvalues that the tracked shifts do not see: track them and run again.
+    for (int scan = 0; scan < o_.max_tracked_shifts && !(a > target_) && !Stable(x); ++scan) {
+      if (TrackMissed(x) == 0) break;
+      x = run(x);
+      a = AbscissaValue(x);
+    }
     std::mt19937_64 rng(o_.seed * 1000003u + static_cast<std::uint64_t>(index_));
     std::normal_distribution<double> normal(0.0, 1.0);
     for (int retry = 0; retry < o_.stabilise_retries && !Stable(x); ++retry) {
@@ -387,6 +427,7 @@ class Start {
   }
 
   const Eigen::VectorXd& x() const { return x_; }
+  std::complex<double> abscissa_eigenvalue() const { return Rightmost(x_, false).value; }
   double value() const { return value_; }
   bool stable() const { return stable_; }
   int evaluations() const { return evaluations_; }
@@ -397,9 +438,16 @@ class Start {
     if (progress_) progress_(fmt::format("{} start {}: {}", plant_.name, index_, line));
   }
 
+  void Track(std::complex<double> shift) {
+    tracked_.push_back(
+        std::make_unique<lti::SparseLowRankEigs>(plant_.A, b2_, c2_, shift, o_.eigs));
+  }
+
   const SparseLftPlant& plant_;
   const SparseSofOptions& o_;
-  lti::SparseLowRankEigs eigs_;
+  const Eigen::MatrixXd b2_, c2_;
+  const double sigma_;
+  std::vector<std::unique_ptr<lti::SparseLowRankEigs>> tracked_;  // the real shift sigma first
   NyquistCount nyquist_;
   double target_;
   int index_;
@@ -428,17 +476,27 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
     options.progress(line);
   };
 
-  // The shift: right of the eigenvalues of A nearest 0; P, the open-loop count in the open
-  // right half-plane, among those eigenvalues.
+  // a0, the open-loop abscissa: the rightmost of the eigenvalues of A nearest 0 and of those in
+  // the closed right half-plane that the scan of lti::ScanRightEigenvalues finds (shifts along
+  // the imaginary and the positive real axis); P, the open-loop count in the open right
+  // half-plane, the scan's. The shift sigma lies right of a0.
+  const auto tn = std::chrono::steady_clock::now();
+  const Eigen::MatrixXd b2(plant.B2), c2(plant.C2), zero = Eigen::MatrixXd::Zero(nu, ny);
   double smallest = kInf;
   {
-    const lti::SparseLowRankEigs open(plant.A, Eigen::MatrixXd(plant.B2), Eigen::MatrixXd(plant.C2),
-                                      0.0, options.eigs);
-    const lti::RightmostEigen e = open.Rightmost(Eigen::MatrixXd::Zero(nu, ny), false);
+    const lti::SparseLowRankEigs open(plant.A, b2, c2, 0.0, options.eigs);
+    const lti::RightmostEigen e = open.Rightmost(zero, false);
     out.open_loop_abscissa = e.value.real();
-    for (const auto& l : e.nearest) {
-      if (l.real() > 0.0) ++out.open_loop_unstable;
-      smallest = std::min(smallest, std::abs(l));
+    for (const auto& l : e.nearest) smallest = std::min(smallest, std::abs(l));
+  }
+  std::vector<std::complex<double>> open_shifts;  // the scan's shifts off the real shift
+  for (const lti::ShiftedEigenvalue& f : lti::ScanRightEigenvalues(
+           plant.A, b2, c2, zero, 0.0, lti::SpectralRadiusBound(plant.A, b2, c2, zero), 0.0,
+           options.eigs, options.scan_per_decade)) {
+    out.open_loop_abscissa = std::max(out.open_loop_abscissa, f.value.real());
+    if (f.value.real() > 0.0) {
+      out.open_loop_unstable += f.value.imag() != 0.0 ? 2 : 1;
+      if (f.shift.imag() != 0.0) open_shifts.push_back(f.shift);
     }
   }
   const double a0 = out.open_loop_abscissa;
@@ -451,22 +509,23 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
       c += std::abs(it.value());
     a1 = std::max(a1, c);
   }
-  const auto tn = std::chrono::steady_clock::now();
   const NyquistCount nyquist(plant, out.open_loop_unstable,
                              1e-3 * std::max(std::min(smallest, 1.0), 1e-12),
                              10.0 * std::max(a1, 1.0), options.nyquist_points_per_decade);
   out.factorizations += nyquist.factorizations();
-  progress(
-      fmt::format("{}: {} states, {} nonzeros; open loop: abscissa {:.6g}, {} eigenvalue(s) "
-                  "in the right half-plane; shift {:.6g}; {} argument-principle samples, "
-                  "{:.1f} s",
-                  plant.name, plant.nx(), plant.nonzeros(), a0, out.open_loop_unstable, out.shift,
-                  nyquist.samples(), Seconds(tn)));
+  progress(fmt::format(
+      "{}: {} states, {} nonzeros; open loop: abscissa {:.6g}, {} eigenvalue(s) "
+      "in the right half-plane; shift {:.6g}{}; {} argument-principle samples, "
+      "{:.1f} s",
+      plant.name, plant.nx(), plant.nonzeros(), a0, out.open_loop_unstable, out.shift,
+      open_shifts.empty() ? "" : fmt::format(" and {} off the real axis", open_shifts.size()),
+      nyquist.samples(), Seconds(tn)));
 
   const std::vector<Eigen::VectorXd> starts = SofStartPoints(
       n, options.random_starts, options.start_scale, options.gain_bound, options.seed);
   struct Outcome {
     Eigen::VectorXd x;
+    std::complex<double> abscissa;
     double value = kInf;
     bool stable = false;
     int evaluations = 0;
@@ -474,10 +533,11 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
   };
   std::vector<Outcome> outcomes(starts.size());
   parallel::ParallelFor(static_cast<int>(starts.size()), options.threads, [&](int s) {
-    Start st(plant, options, out.shift, target, nyquist, s, progress);
+    Start st(plant, options, out.shift, open_shifts, target, nyquist, s, progress);
     st.Run(starts[static_cast<std::size_t>(s)]);
     Outcome& o = outcomes[static_cast<std::size_t>(s)];
     o.x = st.x();
+    o.abscissa = st.abscissa_eigenvalue();
     o.value = st.value();
     o.stable = st.stable();
     o.evaluations = st.evaluations();
@@ -494,10 +554,8 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
   out.best_start = static_cast<int>(best);
   out.objective = outcomes[best].value;
   out.K = Unvec(outcomes[best].x, nu, ny);
+  out.abscissa_eigenvalue = outcomes[best].abscissa;
   {
-    const lti::SparseLowRankEigs eigs(plant.A, Eigen::MatrixXd(plant.B2), Eigen::MatrixXd(plant.C2),
-                                      out.shift, options.eigs);
-    out.abscissa_eigenvalue = eigs.Rightmost(out.K, false).value;
     NyquistCount check(nyquist);
     out.closed_loop_unstable = check.Count(out.K);
   }

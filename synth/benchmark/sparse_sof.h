@@ -7,35 +7,45 @@
 // with nothing of size nx^2 formed: every solve goes through a sparse LU of A - sigma I or of
 // jwI - A that does not depend on K, and the rank-nu update B2 K C2 through
 // Sherman-Morrison-Woodbury (lti::SparseLowRankEigs, lti::SparseFrequencyResponse). Memory:
-// the plant, one LU of A - sigma I, and one LU of jwI - A per frequency of the set Omega below
-// (at most 2 + outer_rounds per start), O(nonzeros of the LU factors) in all.
+// the plant, one LU of A - s I per tracked shift s (at most max_tracked_shifts per start), and
+// one LU of jwI - A per frequency of the set Omega below (at most max_frequencies per start),
+// O(nonzeros of the LU factors) in all.
 //
 // Algorithm (per start; HIFOO's two phases, Burke, Henrion, Lewis, Overton, IFAC ROCOND 2006,
 // with a sampled objective):
-//   shift:   sigma = max(a0, 0) + max(1, |a0|), a0 the rightmost of the eigenvalues of A nearest
-//            0 (SparseLowRankEigs with shift 0, K = 0), so that sigma lies right of the spectrum
-//            and the eigenvalues nearest sigma are the rightmost ones.
-//   abscissa alpha(K): the rightmost of the SparseEigsOptions::wanted eigenvalues of
-//            A + B2 K C2 nearest sigma, by shift-invert Arnoldi (sparse_eigs.h says what this
-//            does and does not check), with its gradient from the left and right eigenvectors:
-//            phase 1's objective only.
+//   open loop: the eigenvalues of A in Re s > 0 found by lti::ScanRightEigenvalues (K = 0,
+//            shifts 0, j w_k and w_k up to the spectral radius bound, scan_per_decade per
+//            decade); P is their number (pairs counted twice; an unstable eigenvalue that the
+//            scan does not find is missed, and the count of Z below is then wrong), a0 the
+//            rightmost of them and of the eigenvalues of A nearest 0.
+//   shift:   sigma = max(a0, 0) + max(1, |a0|), right of a0, so that the eigenvalues nearest
+//            sigma are the rightmost of those near the real axis.
+//   abscissa alpha(K): the rightmost, over the tracked shifts, of the SparseEigsOptions::wanted
+//            eigenvalues of A + B2 K C2 nearest each shift, by shift-invert Arnoldi
+//            (sparse_eigs.h says what this does and does not check), with its gradient from the
+//            left and right eigenvectors: phase 1's objective only. The tracked shifts are sigma,
+//            the open-loop scan's shifts off the real axis that found an unstable eigenvalue,
+//            and those that phase 1 adds (below), at most max_tracked_shifts.
 //   stable:  by the argument principle, det(sI - A_cl) = det(sI - A) det(I - K T22(s)),
 //            T22 = C2 (sI - A)^{-1} B2 (ny x nu, independent of K, kept per sampled frequency):
 //            Z = P - (change of arg det(I - K T22(jw)) over 0 <= w < inf) / pi closed-loop
-//            eigenvalues in Re s > 0, with P the open-loop count (the eigenvalues of A with
-//            Re > 0 among the `wanted` nearest 0, by Arnoldi: an unstable open-loop eigenvalue
-//            farther from 0 than those would be missed). The phase is sampled on a log grid
-//            (nyquist_points_per_decade) and bisected wherever two consecutive values of d are
-//            not within half their modulus of each other; past |A|_2 + 2 |K| |C2| |B2| the tail
-//            is bounded (|K T22| <= 1/2). A numerical test, not a proof: a winding between two
-//            samples that pass the chord test is not seen. The test is "stable" for Z = 0 and
-//            |K_ij| <= gain_bound. It decides +inf in f below and the reported stability above
-//            the dense certificate's threshold.
+//            eigenvalues in Re s > 0, with P the open-loop count above. The phase is sampled on
+//            a log grid (nyquist_points_per_decade) and bisected wherever two consecutive values
+//            of d are not within half their modulus of each other; past |A|_2 + 2 |K| |C2| |B2|
+//            the tail is bounded (|K T22| <= 1/2). A numerical test, not a proof: a winding
+//            between two samples that pass the chord test is not seen. The test is "stable" for
+//            Z = 0 and |K_ij| <= gain_bound. It decides +inf in f below and the reported
+//            stability above the dense certificate's threshold.
 //   starts:  start 0 is K = 0; starts 1..random_starts have K_ij = start_scale N(0, 1), drawn in
 //            order from one std::mt19937_64 seeded with `seed` (as SolveSof).
 //   phase 1: where alpha(K) > target = -stabilise_margin max(1, |a0|) or K is not stable,
-//            nonsmooth BFGS on alpha (tuner::Bfgs, Lewis-Overton) until alpha <= target; while
-//            the result is not stable, up to stabilise_retries more runs from K + s N(0, I),
+//            nonsmooth BFGS on alpha (tuner::Bfgs, Lewis-Overton) until alpha <= target. When
+//            alpha <= target but the argument principle counts Z != 0, Arnoldi is blind to
+//            eigenvalues far from every tracked shift (HF2D_IS3: a pair at 16.1 +- 43.7j
+//            under the first gain, the shift 2.58): lti::ScanRightEigenvalues at K (shifts
+//            sigma + j w_k and sigma + w_k, up to the spectral radius bound, until Z are found)
+//            adds the shifts that see them, and BFGS runs again on the larger set. While the
+//            result is not stable, up to stabilise_retries more runs from K + s N(0, I),
 //            s = start_scale max(1, |K|_inf), a generator seeded with (seed, start).
 //   phase 2: nonsmooth BFGS on f(K) = max_{w in Omega} sigma_max(T_zw(K, jw)) (+inf unless
 //            K is stable, above), gradient d sigma / dK at the
@@ -77,6 +87,10 @@ struct SparseSofOptions {
   double stabilise_margin = 1e-3;  // phase 1 stops at alpha <= -margin max(1, |a0|)
   int stabilise_iterations = 100;
   int stabilise_retries = 4;
+  // The scan for eigenvalues that Arnoldi near the tracked shifts does not see
+  // (lti::ScanRightEigenvalues: shifts per decade) and the most shifts a start tracks.
+  int scan_per_decade = 4;
+  int max_tracked_shifts = 6;
   // Phase 2: BFGS stops after bfgs_stall steps that each lower f by at most bfgs_tolerance
   // (relative), with one restart from H = I (tuner::Bfgs).
   int bfgs_iterations = 200;
@@ -113,12 +127,12 @@ struct SparseSofResult {
   bool certified = false;
   // Stability: by the dense certificate where it ran, else by the argument principle (Z = 0).
   bool stable = false;
-  std::complex<double> abscissa_eigenvalue;  // alpha(K)'s eigenvalue (Arnoldi)
+  std::complex<double> abscissa_eigenvalue;  // alpha(K)'s eigenvalue (Arnoldi, tracked shifts)
   double open_loop_abscissa = 0.0;           // a0
-  int open_loop_unstable = 0;     // P: eigenvalues of A in Re > 0 among the wanted nearest 0
-  int closed_loop_unstable = -1;  // Z by the argument principle (-1: not decided)
-  double shift = 0.0;             // sigma
-  double objective = 0.0;         // the best start's max(f on Omega, last sweep)
+  int open_loop_unstable = 0;                // P: eigenvalues of A in Re > 0 found by the scan
+  int closed_loop_unstable = -1;             // Z by the argument principle (-1: not decided)
+  double shift = 0.0;                        // sigma
+  double objective = 0.0;                    // the best start's max(f on Omega, last sweep)
   int best_start = 0;
   int evaluations = 0;      // objective evaluations (phases 1 and 2) over all starts
   long factorizations = 0;  // sparse LU factorisations over all starts (sweeps included)

@@ -56,6 +56,40 @@ inline benchmark::SparseLftPlant HeatPlant(int n) {
   return p;
 }
 
+// HeatPlant(n) with two more states, an oscillator x' = [re im; -im re] x of eigenvalues
+// re +- j im, driven by actuator 0 (B2 entry 1 on its first state) and read by sensor 0 (C2 entry
+// 1 on it), w and z again of the size of the state. With re > 0 and im large (say 0.5 and 60)
+// the pair is unstable and far from every eigenvalue of the stencil: Arnoldi near a real shift
+// does not see it.
+inline benchmark::SparseLftPlant HeatPlantWithOscillator(int n, double re, double im) {
+  const benchmark::SparseLftPlant h = HeatPlant(n);
+  const int m = n + 2;
+  auto grow = [](const Eigen::SparseMatrix<double>& M, int rows, int cols,
+                 std::vector<Eigen::Triplet<double>> extra) {
+    for (int c = 0; c < M.outerSize(); ++c) {
+      for (Eigen::SparseMatrix<double>::InnerIterator it(M, c); it; ++it) {
+        extra.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), it.value());
+      }
+    }
+    Eigen::SparseMatrix<double> out(rows, cols);
+    out.setFromTriplets(extra.begin(), extra.end());
+    out.makeCompressed();
+    return out;
+  };
+  benchmark::SparseLftPlant p;
+  p.name = "HEATOSC" + std::to_string(n);
+  p.A = grow(h.A, m, m, {{n, n, re}, {n, n + 1, im}, {n + 1, n, -im}, {n + 1, n + 1, re}});
+  p.B1 = grow(h.B1, m, m, {{n, n, 1.0}, {n + 1, n + 1, 1.0}});
+  p.B2 = grow(h.B2, m, 2, {{n, 0, 1.0}});
+  p.C1 = grow(Eigen::SparseMatrix<double>(h.C1.topRows(n)), m + 2, m,
+              {{n, n, 1.0}, {n + 1, n + 1, 1.0}});
+  p.C2 = grow(h.C2, 2, m, {{0, n, 1.0}});
+  p.D11 = Eigen::SparseMatrix<double>(m + 2, m);
+  p.D12 = grow(Eigen::SparseMatrix<double>(2, 2), m + 2, 2, {{m, 0, 1.0}, {m + 1, 1, 1.0}});
+  p.D21 = Eigen::SparseMatrix<double>(2, m);
+  return p;
+}
+
 // The plant as one entry of a plants file in triplet form ("format": "coo, 0-based").
 inline std::string HeatPlantJson(int n) {
   const benchmark::SparseLftPlant p = HeatPlant(n);

@@ -46,6 +46,30 @@ TEST(SparseSof, HeatPlantStabilisedAndWithinOnePercentOfTheDensePath) {
   EXPECT_LE(s.norm, 1.01 * r.norm) << "sparse " << s.norm << ", dense " << r.norm;
 }
 
+TEST(SparseSof, FarUnstablePairIsCountedAndStabilised) {
+  // The heat stencil with an unstable oscillator 0.5 +- 60j (heat_plant.h): the six
+  // eigenvalues nearest 0 are all of the stencil, so Arnoldi near 0 or near a real shift does
+  // not see the pair. The open-loop count must be 3 (dense eigenvalues: the stencil's +0.199
+  // and the pair), and the returned gain must stabilise all of them by dense eigenvalues,
+  // the reported abscissa being the dense one (1e-8).
+  const SparseLftPlant p = testing::HeatPlantWithOscillator(30, 0.5, 60.0);
+  const Eigen::VectorXcd open = lti::Poles(Eigen::MatrixXd(p.A));
+  ASSERT_EQ((open.real().array() > 0.0).count(), 3);
+  SparseSofOptions so;
+  so.random_starts = 1;
+  so.threads = 1;
+  so.outer_rounds = 1;
+  const SparseSofResult s = SolveSparseSof(p, so);
+  EXPECT_EQ(s.open_loop_unstable, 3);
+  EXPECT_NEAR(s.open_loop_abscissa, 0.5, 1e-8);
+  ASSERT_TRUE(s.stable);
+  EXPECT_EQ(s.closed_loop_unstable, 0);
+  EXPECT_LT(DenseAbscissa(p, s.K), 0.0);
+  EXPECT_NEAR(s.abscissa_eigenvalue.real(), DenseAbscissa(p, s.K), 1e-8);
+  const lti::HinfNormResult h = lti::HinfNorm(p.ToDense().CloseLoop(s.K));
+  EXPECT_NEAR(s.norm, h.norm, 1e-6 * h.norm);
+}
+
 TEST(SparseSof, EveryStartEndsStableByDenseEigenvalues) {
   // Property: from several seeds (random starts of scale 3, most of them unstable), the
   // returned gain's closed loop is stable by a dense eigenvalue computation.
