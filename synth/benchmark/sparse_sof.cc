@@ -286,7 +286,7 @@ class Start {
     const auto t0 = std::chrono::steady_clock::now();
     const double a0 = AbscissaValue(x);
     if (!(a0 > target_) && Stable(x)) return x;
-    auto run = [&](const Eigen::VectorXd& from) {
+    auto bfgs = [&](const Eigen::VectorXd& from) {
       Eigen::VectorXd y = Bfgs([&](const Eigen::VectorXd& z) { return Abscissa(z); }, from, target_,
                                o_.stabilise_iterations, 1e-6, 5)
                               .x;
@@ -294,14 +294,18 @@ class Start {
         y[i] = std::clamp(y[i], -o_.gain_bound, o_.gain_bound);
       return y;
     };
+    // BFGS, then, while the tracked shifts see alpha <= target but the argument principle does
+    // not count Z = 0, the scan's new shifts and BFGS again.
+    auto run = [&](const Eigen::VectorXd& from) {
+      Eigen::VectorXd y = bfgs(from);
+      for (int scan = 0; scan < o_.max_tracked_shifts; ++scan) {
+        if (AbscissaValue(y) > target_ || Stable(y) || TrackMissed(y) == 0) break;
+        y = bfgs(y);
+      }
+      return y;
+    };
     x = run(x);
     double a = AbscissaValue(x);
-    // Eigenvalues that the tracked shifts do not see: track them and run again.
-    for (int scan = 0; scan < o_.max_tracked_shifts && !(a > target_) && !Stable(x); ++scan) {
-      if (TrackMissed(x) == 0) break;
-      x = run(x);
-      a = AbscissaValue(x);
-    }
     std::mt19937_64 rng(o_.seed * 1000003u + static_cast<std::uint64_t>(index_));
     std::normal_distribution<double> normal(0.0, 1.0);
     for (int retry = 0; retry < o_.stabilise_retries && !Stable(x); ++retry) {
