@@ -44,9 +44,10 @@
 //            eigenvalues far from every tracked shift (HF2D_IS3: a pair at 16.1 +- 43.7j
 //            under the first gain, the shift 2.58): lti::ScanRightEigenvalues at K (shifts
 //            sigma + j w_k and sigma + w_k, up to the spectral radius bound, until Z are found)
-//            adds the shifts that see them, and BFGS runs again on the larger set. While the
-//            result is not stable, up to stabilise_retries more runs from K + s N(0, I),
-//            s = start_scale max(1, |K|_inf), a generator seeded with (seed, start).
+//            adds the shifts that see them, and BFGS runs again on the larger set (at most
+//            max_tracked_shifts scans per run). While the result is not stable, up to
+//            stabilise_retries more such runs from K + s N(0, I), s = start_scale
+//            max(1, |K|_inf), a generator seeded with (seed, start).
 //   phase 2: nonsmooth BFGS on f(K) = max_{w in Omega} sigma_max(T_zw(K, jw)) (+inf unless
 //            K is stable, above), gradient d sigma / dK at the
 //            maximising frequency (SparseLftPlant::SigmaGradient, two solves). Omega starts as
