@@ -6,6 +6,7 @@ ftc_add_library(benchmark
   sparse_lft_plant.cc
   sof.cc
   sparse_sof.cc
+  heat_plant.cc
 )
 target_link_libraries(ftc_benchmark PUBLIC ftc::tuner ftc::goals ftc::io ftc::lti Threads::Threads
                       PRIVATE fmt::fmt)

@@ -8,12 +8,12 @@
 #include <complex>
 #include <cstring>
 
+#include "synth/benchmark/heat_plant.h"
 #include "synth/benchmark/sof.h"
 #include "synth/benchmark/sparse_lft_plant.h"
 #include "synth/benchmark/sparse_sof.h"
 #include "synth/lti/hinf_norm.h"
 #include "synth/lti/poles.h"
-#include "tests/benchmark/heat_plant.h"
 
 namespace ftc::benchmark {
 namespace {
@@ -25,7 +25,7 @@ double DenseAbscissa(const SparseLftPlant& p, const Eigen::MatrixXd& K) {
 }
 
 TEST(SparseSof, HeatPlantStabilisedAndWithinOnePercentOfTheDensePath) {
-  const SparseLftPlant p = testing::HeatPlant(30);
+  const SparseLftPlant p = HeatPlant(30);
   ASSERT_GT(DenseAbscissa(p, Eigen::MatrixXd::Zero(2, 2)), 0.1);  // unstable open loop
   SparseSofOptions so;
   so.random_starts = 1;
@@ -47,12 +47,12 @@ TEST(SparseSof, HeatPlantStabilisedAndWithinOnePercentOfTheDensePath) {
 }
 
 TEST(SparseSof, FarUnstablePairIsCountedAndStabilised) {
-  // The heat stencil with an unstable oscillator 0.5 +- 60j (heat_plant.h): the six
+  // The heat stencil with an unstable oscillator 0.5 +- 60j (synth/benchmark/heat_plant.h): the six
   // eigenvalues nearest 0 are all of the stencil, so Arnoldi near 0 or near a real shift does
   // not see the pair. The open-loop count must be 3 (dense eigenvalues: the stencil's +0.199
   // and the pair), and the returned gain must stabilise all of them by dense eigenvalues,
   // the reported abscissa being the dense one (1e-8).
-  const SparseLftPlant p = testing::HeatPlantWithOscillator(30, 0.5, 60.0);
+  const SparseLftPlant p = HeatPlantWithOscillator(30, 0.5, 60.0);
   const Eigen::VectorXcd open = lti::Poles(Eigen::MatrixXd(p.A));
   ASSERT_EQ((open.real().array() > 0.0).count(), 3);
   SparseSofOptions so;
@@ -73,7 +73,7 @@ TEST(SparseSof, FarUnstablePairIsCountedAndStabilised) {
 TEST(SparseSof, EveryStartEndsStableByDenseEigenvalues) {
   // Property: from several seeds (random starts of scale 3, most of them unstable), the
   // returned gain's closed loop is stable by a dense eigenvalue computation.
-  const SparseLftPlant p = testing::HeatPlant(30);
+  const SparseLftPlant p = HeatPlant(30);
   for (std::uint64_t seed : {2u, 3u, 4u}) {
     SparseSofOptions so;
     so.random_starts = 1;
@@ -89,7 +89,7 @@ TEST(SparseSof, EveryStartEndsStableByDenseEigenvalues) {
 }
 
 TEST(SparseSof, SameBytesTwiceAndForAnyThreadCount) {
-  const SparseLftPlant p = testing::HeatPlant(30);
+  const SparseLftPlant p = HeatPlant(30);
   SparseSofOptions so;
   so.random_starts = 1;
   so.outer_rounds = 1;
