@@ -8,6 +8,13 @@
 //                            timed), O(nx^2 nw) = O(nx^3) per point since nw = nx
 //   BM_SparseNorm/<plant>    lti::SparseHinfNorm without the dense certificate
 //   BM_DenseNorm/<plant>     lti::HinfNorm of the dense closed loop (the certificate)
+//   BM_SofHeat/sparse:S/n:N  static-output-feedback synthesis on the synthetic heat plant of N
+//                            states (synth/benchmark/heat_plant.h), by the sparse solver
+//                            (SolveSparseSof, S = 1) or the dense one (SolveSof, S = 0),
+//                            one random start besides K = 0 and one thread in both; counters:
+//                            the certified norm of the returned gain and its stability, so
+//                            that the two paths compare in norm and in time on a family where
+//                            both finish (the HF2D medium plants take the dense path hours)
 //
 // The nine medium plants (256-541 states) come from bench/compleib/data/hf2d_medium.json. The
 // eleven large ones (2,025-4,489 states) are not in the repository (bench/compleib/data/
@@ -16,6 +23,7 @@
 // minutes; beyond, hours and 64 nx^2 bytes).
 //
 //   build/bench/bench_sparse --benchmark_filter=Sparse
+//   build/bench/bench_sparse --benchmark_filter=SofHeat
 //   FTC_HF2D_LARGE=large.json build/bench/bench_sparse --benchmark_filter='SparseNorm/HF2D[0-9]$'
 #include <benchmark/benchmark.h>
 
@@ -23,7 +31,10 @@
 #include <string>
 #include <vector>
 
+#include "synth/benchmark/heat_plant.h"
+#include "synth/benchmark/sof.h"
 #include "synth/benchmark/sparse_lft_plant.h"
+#include "synth/benchmark/sparse_sof.h"
 #include "synth/lti/frequency_response.h"
 #include "synth/lti/hinf_norm.h"
 #include "synth/lti/sparse_frequency_response.h"
@@ -94,6 +105,33 @@ void BM_DenseNorm(benchmark::State& state, const SparseLftPlant* p) {
   state.counters["stable"] = r.stable ? 1 : 0;
 }
 
+void BM_SofHeat(benchmark::State& state) {
+  const bool sparse = state.range(0) == 1;
+  const SparseLftPlant p = ftc::benchmark::HeatPlant(static_cast<int>(state.range(1)));
+  double norm = 0.0;
+  bool stable = false;
+  for (auto _ : state) {
+    if (sparse) {
+      ftc::benchmark::SparseSofOptions o;
+      o.random_starts = 1;
+      o.threads = 1;
+      const ftc::benchmark::SparseSofResult r = ftc::benchmark::SolveSparseSof(p, o);
+      norm = r.norm;
+      stable = r.stable && r.certified;
+    } else {
+      ftc::benchmark::SofOptions o;
+      o.random_starts = 1;
+      o.threads = 1;
+      const ftc::benchmark::SofResult r = ftc::benchmark::SolveSof(p.ToDense(), o);
+      norm = r.norm;
+      stable = r.stable;
+    }
+  }
+  Counters(state, p);
+  state.counters["norm"] = norm;
+  state.counters["stable"] = stable ? 1 : 0;
+}
+
 void Register(const std::vector<SparseLftPlant>& plants) {
   for (const SparseLftPlant& p : plants) {
     const SparseLftPlant* q = &p;
@@ -125,6 +163,11 @@ int main(int argc, char** argv) {
   }
   Register(medium);
   Register(large);
+  benchmark::RegisterBenchmark("BM_SofHeat", BM_SofHeat)
+      ->ArgsProduct({{1, 0}, {30, 60, 120, 240}})
+      ->ArgNames({"sparse", "n"})
+      ->Unit(benchmark::kSecond)
+      ->Iterations(1);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
