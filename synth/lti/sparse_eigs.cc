@@ -140,6 +140,7 @@ RightmostEigen SparseLowRankEigs::Rightmost(const Eigen::MatrixXd& K, bool with_
                      [&](int i, int j) { return std::abs(theta(i)) > std::abs(theta(j)); });
     const int wanted = std::min(options_.wanted, built);
     out.nearest.clear();
+    out.residuals.clear();
     out.residual = 0.0;
     int best = order[0];
     for (int q = 0; q < wanted; ++q) {
@@ -148,6 +149,7 @@ RightmostEigen SparseLowRankEigs::Rightmost(const Eigen::MatrixXd& K, bool with_
       const double r = a.last * std::abs(s(built - 1)) / std::max(std::abs(theta(i)), 1e-300);
       out.residual = std::max(out.residual, r);
       out.nearest.push_back(sigma_ + 1.0 / theta(i));
+      out.residuals.push_back(r);
       // The rightmost; between a conjugate pair the one with Im >= 0 (ties: nearer sigma).
       const std::complex<double> lam = sigma_ + 1.0 / theta(i);
       const std::complex<double> cur = sigma_ + 1.0 / theta(best);
@@ -213,13 +215,16 @@ std::vector<ShiftedEigenvalue> ScanRightEigenvalues(
     throw std::invalid_argument("ScanRightEigenvalues: bad shift, radius or per_decade");
   }
   std::vector<ShiftedEigenvalue> found;
-  // A value near the real axis (|Im| within the Arnoldi accuracy) is taken as real.
+  // A converged Ritz value (relative residual r <= tolerance of theta = 1 / (lambda - s)) is
+  // within about r |lambda - s| <= r (|lambda| + |s|) of an eigenvalue, so the scales below
+  // include the shift: a value with |Im| below 1e-8 of it is taken as real, and two values
+  // within 1e-6 of it as one.
   auto add = [&](std::complex<double> lambda, std::complex<double> shift) {
-    const double scale = std::max(1.0, std::abs(lambda));
-    if (std::abs(lambda.imag()) <= 1e-9 * scale) lambda.imag(0.0);
+    const double scale = std::max({1.0, std::abs(lambda), std::abs(shift)});
+    if (std::abs(lambda.imag()) <= 1e-8 * scale) lambda.imag(0.0);
     if (lambda.imag() < 0.0) lambda = std::conj(lambda);
     for (const ShiftedEigenvalue& f : found) {
-      if (std::abs(f.value - lambda) <= 1e-6 * scale) return;
+      if (std::abs(f.value - lambda) <= 1e-6 * std::max(scale, std::abs(f.shift))) return;
     }
     found.push_back({lambda, shift});
   };
@@ -227,8 +232,11 @@ std::vector<ShiftedEigenvalue> ScanRightEigenvalues(
   auto visit = [&](std::complex<double> shift) {
     try {
       const SparseLowRankEigs eigs(A, L, R, shift, options);
-      for (const std::complex<double>& l : eigs.Rightmost(K, false).nearest) {
-        if (l.real() > threshold) add(l, shift);
+      const RightmostEigen e = eigs.Rightmost(K, false);
+      for (std::size_t i = 0; i < e.nearest.size(); ++i) {
+        if (e.nearest[i].real() > threshold && e.residuals[i] <= options.tolerance) {
+          add(e.nearest[i], shift);
+        }
       }
     } catch (const EvaluatedAtPole&) {
     }

@@ -60,6 +60,7 @@ struct RightmostEigen {
   Eigen::VectorXcd left;                      // unit left eigenvector (only with_left)
   Eigen::MatrixXd gradient;                   // d Re(value) / dK (m x p; only with_left)
   std::vector<std::complex<double>> nearest;  // the wanted eigenvalues, nearest sigma first
+  std::vector<double> residuals;              // the relative residual of each of `nearest`
   double residual = 0.0;   // the largest relative residual among the wanted Ritz pairs
   bool converged = false;  // every wanted pair below tolerance
   int solves = 0;          // solves with N or N^H in this call
@@ -120,11 +121,16 @@ struct ShiftedEigenvalue {
 // it. An eigenvalue a + jb with a near sigma is then among the nearest of the shift whose
 // w_k is within a factor 10^(1/(2 per_decade)) of b (for per_decade = 4, |w_k - b| <= 0.34 b,
 // closer than any eigenvalue on the real axis left of sigma) unless `wanted` others crowd
-// nearer. A search, not a proof: it reports what it finds, and a caller that knows the count
-// (the argument principle) can tell when something is still missing. Distinct values only
-// (conjugates and repeats within 1e-6 max(1, |lambda|) are one), in the order found; the scan
-// stops once the found values, each complex one counted with its conjugate, reach stop_after
-// (0: scan every shift). A shift that is an eigenvalue (EvaluatedAtPole) is skipped.
+// nearer. Only converged Ritz values count (relative residual at most options.tolerance): far
+// from the spectrum, where the eigenvalues nearest a shift are nearly equidistant from it,
+// Arnoldi may stop at max_krylov_dim with Ritz values that are inexact copies of an eigenvalue
+// (off by more than a repeat) or no eigenvalue at all. A search, not a proof: it reports what
+// it finds, and a caller that knows the count (the argument principle) can tell when something
+// is still missing. Distinct values only (conjugates, and repeats within
+// 1e-6 max(1, |lambda|, |shift|), are one; |Im| below 1e-8 of that scale is real), in the
+// order found; the scan stops once the found values, each complex one counted with its
+// conjugate, reach stop_after (0: scan every shift). A shift that is an eigenvalue
+// (EvaluatedAtPole) is skipped.
 std::vector<ShiftedEigenvalue> ScanRightEigenvalues(
     const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& L, const Eigen::MatrixXd& R,
     const Eigen::MatrixXd& K, double sigma, double radius, double threshold,

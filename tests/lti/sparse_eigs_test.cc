@@ -208,6 +208,30 @@ TEST(ScanRightEigenvalues, FindsEveryUnstableEigenvalueOfSpreadSpectra) {
   }
 }
 
+TEST(ScanRightEigenvalues, UnconvergedRitzValuesAreNotReported) {
+  // A diagonal of 400 stable eigenvalues spread like a heat equation's, -0.1 - 4000 (k/400)^2,
+  // and one unstable eigenvalue 0.4, with Arnoldi capped at 40 steps. Far up the imaginary axis
+  // (shifts j w, w in the thousands) the eigenvalues nearest a shift are nearly equidistant
+  // from it and do not converge, and their Ritz values are inexact copies of 0.4 (off by more
+  // than the tolerance of a repeat). The scan must report the one unstable eigenvalue, once,
+  // to 1e-8.
+  const int n = 401;
+  std::vector<Eigen::Triplet<double>> t{{0, 0, 0.4}};
+  for (int k = 1; k < n; ++k) t.emplace_back(k, k, -0.1 - 4000.0 * (k / 400.0) * (k / 400.0));
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  const Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n, 1), R = Eigen::MatrixXd::Zero(1, n);
+  const Eigen::MatrixXd K = Eigen::MatrixXd::Zero(1, 1);
+  SparseEigsOptions o;
+  o.krylov_dim = 20;
+  o.max_krylov_dim = 40;
+  const std::vector<ShiftedEigenvalue> found =
+      ScanRightEigenvalues(A, L, R, K, 0.0, SpectralRadiusBound(A, L, R, K), 0.0, o);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(found[0].value.real(), 0.4, 1e-8);
+  EXPECT_EQ(found[0].value.imag(), 0.0);
+}
+
 TEST(ScanRightEigenvalues, RejectsBadArguments) {
   const Eigen::SparseMatrix<double> A = StencilWithPairs(10, 0.0, {});
   const Eigen::MatrixXd L = Eigen::MatrixXd::Ones(10, 1), R = Eigen::MatrixXd::Ones(1, 10);
