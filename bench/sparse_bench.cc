@@ -24,7 +24,8 @@
 //
 //   build/bench/bench_sparse --benchmark_filter=Sparse
 //   build/bench/bench_sparse --benchmark_filter=SofHeat
-//   FTC_HF2D_LARGE=large.json build/bench/bench_sparse --benchmark_filter='SparseNorm/HF2D[0-9]$'
+//   FTC_HF2D_LARGE=large.json build/bench/bench_sparse
+//       --benchmark_filter='SparseNorm/HF2D(_CD1|_CD2|_IS3|[0-9])/'     (one command line)
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
