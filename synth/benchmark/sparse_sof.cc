@@ -500,7 +500,12 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
     out.open_loop_abscissa = std::max(out.open_loop_abscissa, f.value.real());
     if (f.value.real() > 0.0) {
       out.open_loop_unstable += f.value.imag() != 0.0 ? 2 : 1;
-      if (f.shift.imag() != 0.0) open_shifts.push_back(f.shift);
+      // Each shift once (one shift may see several eigenvalues), the real shift sigma besides.
+      if (f.shift.imag() != 0.0 &&
+          std::find(open_shifts.begin(), open_shifts.end(), f.shift) == open_shifts.end() &&
+          static_cast<int>(open_shifts.size()) + 1 < options.max_tracked_shifts) {
+        open_shifts.push_back(f.shift);
+      }
     }
   }
   const double a0 = out.open_loop_abscissa;

@@ -135,9 +135,11 @@ struct SparseSofResult {
   double shift = 0.0;                        // sigma
   double objective = 0.0;                    // the best start's max(f on Omega, last sweep)
   int best_start = 0;
-  int evaluations = 0;      // objective evaluations (phases 1 and 2) over all starts
-  long factorizations = 0;  // sparse LU factorisations over all starts (sweeps included)
-  double seconds = 0.0;     // wall time
+  int evaluations = 0;  // objective evaluations (phases 1 and 2) over all starts
+  // Sparse LU factorisations of jwI - A over all starts (sweeps and argument principle
+  // included; the LUs of A - s I for Arnoldi and the scans are not counted).
+  long factorizations = 0;
+  double seconds = 0.0;  // wall time
 };
 
 SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptions& options);
