@@ -211,7 +211,7 @@ std::vector<ShiftedEigenvalue> ScanRightEigenvalues(
     const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& L, const Eigen::MatrixXd& R,
     const Eigen::MatrixXd& K, double sigma, double radius, double threshold,
     const SparseEigsOptions& options, int per_decade, int stop_after) {
-  if (per_decade < 1 || !std::isfinite(sigma) || !(radius >= 0.0)) {
+  if (per_decade < 1 || !std::isfinite(sigma) || !(radius >= 0.0) || !std::isfinite(radius)) {
     throw std::invalid_argument("ScanRightEigenvalues: bad shift, radius or per_decade");
   }
   std::vector<ShiftedEigenvalue> found;

@@ -45,14 +45,25 @@ TEST(HeatPlant, OscillatorAddsItsPairAndKeepsTheStencil) {
   ASSERT_EQ(p.nx(), 32);
   EXPECT_EQ(p.nw(), 32);
   EXPECT_EQ(p.nz(), 34);
+  // The spectrum: the pair 0.5 +- 60j (1e-9) and the 30 real eigenvalues of HeatPlant(30)
+  // (1e-9 relative to the spectral scale 40).
   const Eigen::VectorXcd ev = lti::Poles(Eigen::MatrixXd(p.A));
+  const Eigen::VectorXcd stencil = lti::Poles(Eigen::MatrixXd(HeatPlant(30).A));
   int pair = 0;
+  std::vector<double> real, want;
   for (Eigen::Index i = 0; i < ev.size(); ++i) {
     if (std::abs(std::abs(ev(i).imag()) - 60.0) < 1e-9 && std::abs(ev(i).real() - 0.5) < 1e-9) {
       ++pair;
+    } else {
+      real.push_back(ev(i).real());
     }
   }
   EXPECT_EQ(pair, 2);
+  for (Eigen::Index i = 0; i < stencil.size(); ++i) want.push_back(stencil(i).real());
+  ASSERT_EQ(real.size(), want.size());
+  std::sort(real.begin(), real.end());
+  std::sort(want.begin(), want.end());
+  for (std::size_t k = 0; k < real.size(); ++k) EXPECT_NEAR(real[k], want[k], 1e-9 * 40.0) << k;
 }
 
 }  // namespace

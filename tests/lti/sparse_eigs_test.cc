@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -177,6 +178,7 @@ TEST(ScanRightEigenvalues, FindsEveryUnstableEigenvalueOfSpreadSpectra) {
   // pair counted with its conjugate.
   std::mt19937 rng(5u);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  int stopped_early = 0;
   for (int seed = 0; seed < 8; ++seed) {
     std::vector<std::complex<double>> pairs;
     const int count = 1 + seed % 3;
@@ -200,12 +202,16 @@ TEST(ScanRightEigenvalues, FindsEveryUnstableEigenvalueOfSpreadSpectra) {
       EXPECT_LE(Distance(dense, f.value), 1e-8 * std::max(1.0, std::abs(f.value)))
           << seed << ": " << f.value;
     }
-    // stop_after: the scan ends once it has found that many.
+    // stop_after: the same scan, ended at the first shift that brings the count to 1 or more,
+    // so its values are the first ones of the full scan.
     const std::vector<ShiftedEigenvalue> first =
         ScanRightEigenvalues(A, L, R, K, 1.0, SpectralRadiusBound(A, L, R, K), 0.0, {}, 4, 1);
     EXPECT_GE(CountWithConjugates(first), 1);
-    EXPECT_LE(first.size(), found.size());
+    ASSERT_LE(first.size(), found.size());
+    for (std::size_t i = 0; i < first.size(); ++i) EXPECT_EQ(first[i].value, found[i].value);
+    stopped_early += first.size() < found.size() ? 1 : 0;
   }
+  EXPECT_GT(stopped_early, 0);  // stop_after ended some scan before the end
 }
 
 TEST(ScanRightEigenvalues, UnconvergedRitzValuesAreNotReported) {
@@ -240,6 +246,9 @@ TEST(ScanRightEigenvalues, RejectsBadArguments) {
   EXPECT_THROW(ScanRightEigenvalues(A, L, R, K, std::nan(""), 10.0, 0.0, {}),
                std::invalid_argument);
   EXPECT_THROW(ScanRightEigenvalues(A, L, R, K, 1.0, -1.0, 0.0, {}), std::invalid_argument);
+  EXPECT_THROW(
+      ScanRightEigenvalues(A, L, R, K, 1.0, std::numeric_limits<double>::infinity(), 0.0, {}),
+      std::invalid_argument);
 }
 
 }  // namespace
