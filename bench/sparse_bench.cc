@@ -12,7 +12,8 @@
 //                            states (synth/benchmark/heat_plant.h), by the sparse solver
 //                            (SolveSparseSof, S = 1) or the dense one (SolveSof, S = 0),
 //                            one random start besides K = 0 and one thread in both; counters:
-//                            the certified norm of the returned gain and its stability, so
+//                            the norm of the returned gain, its stability and whether the norm
+//                            is certified (by the dense Hamiltonian: always below 600 states), so
 //                            that the two paths compare in norm and in time on a family where
 //                            both finish (the HF2D medium plants take the dense path hours)
 //
@@ -110,7 +111,7 @@ void BM_SofHeat(benchmark::State& state) {
   const bool sparse = state.range(0) == 1;
   const SparseLftPlant p = ftc::benchmark::HeatPlant(static_cast<int>(state.range(1)));
   double norm = 0.0;
-  bool stable = false;
+  bool stable = false, certified = false;
   for (auto _ : state) {
     if (sparse) {
       ftc::benchmark::SparseSofOptions o;
@@ -118,7 +119,8 @@ void BM_SofHeat(benchmark::State& state) {
       o.threads = 1;
       const ftc::benchmark::SparseSofResult r = ftc::benchmark::SolveSparseSof(p, o);
       norm = r.norm;
-      stable = r.stable && r.certified;
+      stable = r.stable;
+      certified = r.certified;
     } else {
       ftc::benchmark::SofOptions o;
       o.random_starts = 1;
@@ -126,11 +128,13 @@ void BM_SofHeat(benchmark::State& state) {
       const ftc::benchmark::SofResult r = ftc::benchmark::SolveSof(p.ToDense(), o);
       norm = r.norm;
       stable = r.stable;
+      certified = true;  // SolveSof's norms are exact (lti::HinfNorm)
     }
   }
   Counters(state, p);
   state.counters["norm"] = norm;
   state.counters["stable"] = stable ? 1 : 0;
+  state.counters["certified"] = certified ? 1 : 0;
 }
 
 void Register(const std::vector<SparseLftPlant>& plants) {
