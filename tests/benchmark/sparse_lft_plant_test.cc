@@ -14,6 +14,7 @@
 #include "synth/lti/interconnect.h"
 #include "synth/lti/sparse_frequency_response.h"
 #include "synth/lti/sparse_hinf_norm.h"
+#include "tests/testing/central_difference.h"
 #include "tests/testing/random_matrix.h"
 
 namespace ftc::benchmark {
@@ -239,19 +240,14 @@ TEST(SparseLftPlant, SigmaGradientMatchesFiniteDifferences) {
   ASSERT_GT(t.iterations, 0);
   const Eigen::MatrixXd grad = p.SigmaGradient(fr, t.u, t.v);
   constexpr double h = 1e-6;
-  Eigen::MatrixXd fd(2, 3);
-  for (int i = 0; i < 2; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      Eigen::MatrixXd Kp = K, Km = K;
-      Kp(i, j) += h;
-      Km(i, j) -= h;
-      // The differences by the dense SVD of G (exact to rounding, not the Lanczos residual).
-      lti::SparseResponseOptions dense;
-      dense.dense_max_dim = 100;
-      lti::SparseFrequencyResponse fp(p.CloseLoop(Kp), dense), fm(p.CloseLoop(Km), dense);
-      fd(i, j) = (fp.MaxSingularValue(w) - fm.MaxSingularValue(w)) / (2.0 * h);
-    }
-  }
+  // The differences by the dense SVD of G (exact to rounding, not the Lanczos residual).
+  lti::SparseResponseOptions dense;
+  dense.dense_max_dim = 100;
+  const Eigen::MatrixXd fd = testing::CentralDifference(
+      [&](const Eigen::MatrixXd& k) {
+        return lti::SparseFrequencyResponse(p.CloseLoop(k), dense).MaxSingularValue(w);
+      },
+      K, h);
   EXPECT_LE((grad - fd).norm(), 1e-6 * fd.norm()) << "gradient\n" << grad << "\nfd\n" << fd;
 }
 

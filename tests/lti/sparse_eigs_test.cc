@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "synth/lti/poles.h"
+#include "tests/testing/central_difference.h"
 #include "tests/testing/random_matrix.h"
 
 namespace ftc::lti {
@@ -96,15 +97,7 @@ TEST(SparseLowRankEigs, NearestEigenvaluesAndGradientMatchDense) {
   EXPECT_LE((e.left.adjoint() * Acl - e.value * e.left.adjoint()).norm(), 1e-8);
   constexpr double h = 1e-6;
   auto alpha = [&](const Eigen::MatrixXd& k) { return eigs.Rightmost(k, false).value.real(); };
-  Eigen::MatrixXd fd(2, 3);
-  for (int i = 0; i < 2; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      Eigen::MatrixXd Kp = K, Km = K;
-      Kp(i, j) += h;
-      Km(i, j) -= h;
-      fd(i, j) = (alpha(Kp) - alpha(Km)) / (2.0 * h);
-    }
-  }
+  const Eigen::MatrixXd fd = testing::CentralDifference(alpha, K, h);
   EXPECT_LE((e.gradient - fd).norm(), 1e-5 * fd.norm()) << e.gradient << "\n" << fd;
 }
 
@@ -138,16 +131,8 @@ TEST(SparseLowRankEigs, ComplexShiftFindsTheEigenvaluesNearestIt) {
   EXPECT_LE((Ac * e.right - e.value * e.right).norm(), 1e-8 * std::abs(e.value));
   EXPECT_LE((e.left.adjoint() * Ac - e.value * e.left.adjoint()).norm(), 1e-8 * std::abs(e.value));
   constexpr double h = 1e-6;
-  Eigen::MatrixXd fd(2, 2);
-  for (int i = 0; i < 2; ++i) {
-    for (int j = 0; j < 2; ++j) {
-      Eigen::MatrixXd Kp = K, Km = K;
-      Kp(i, j) += h;
-      Km(i, j) -= h;
-      fd(i, j) = (eigs.Rightmost(Kp, false).value.real() - eigs.Rightmost(Km, false).value.real()) /
-                 (2.0 * h);
-    }
-  }
+  const Eigen::MatrixXd fd = testing::CentralDifference(
+      [&](const Eigen::MatrixXd& k) { return eigs.Rightmost(k, false).value.real(); }, K, h);
   EXPECT_LE((e.gradient - fd).norm(), 1e-5 * fd.norm()) << e.gradient << "\n" << fd;
 }
 
