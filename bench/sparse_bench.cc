@@ -1,13 +1,18 @@
 // Benchmarks of the sparse path for large LFT plants (synth/lti/sparse_*.h) against the dense
-// one, on the COMPleib HF2D plants closed by K = 0 (the open loop w -> z):
+// one, on the COMPleib HF2D plants:
 //
-//   BM_SparsePoint/<plant>   one frequency point: sparse LU of jwI - A at w = 1 plus
-//                            Golub-Kahan-Lanczos for sigma_max (the symbolic analysis not
-//                            timed: it is done once per plant)
+//   BM_SparsePoint/<plant>   one frequency point of the open loop (K = 0): sparse LU of
+//                            jwI - A at w = 1 plus Golub-Kahan-Lanczos for sigma_max (the
+//                            symbolic analysis not timed: it is done once per plant)
 //   BM_DensePoint/<plant>    the same value by lti::FrequencyResponse (Hessenberg set-up not
 //                            timed), O(nx^2 nw) = O(nx^3) per point since nw = nx
-//   BM_SparseNorm/<plant>    lti::SparseHinfNorm without the dense certificate
-//   BM_DenseNorm/<plant>     lti::HinfNorm of the dense closed loop (the certificate)
+//   BM_SparseNorm/<plant>    lti::SparseHinfNorm without the dense certificate, of the closed
+//                            loop under the plant's stabilising gain of
+//                            bench/compleib/data/hf2d_medium_gains.txt (K = 0 for a plant it
+//                            does not name: a sampled L-infinity value if the open loop is
+//                            unstable); counter "gain" says which
+//   BM_DenseNorm/<plant>     lti::HinfNorm of the same closed loop formed densely (the exact
+//                            norm of the certificate; +inf at once for an unstable loop)
 //   BM_SofHeat/sparse:S/n:N  static-output-feedback synthesis on the synthetic heat plant of N
 //                            states (synth/benchmark/heat_plant.h), by the sparse solver
 //                            (SolveSparseSof, S = 1) or the dense one (SolveSof, S = 0),
@@ -30,9 +35,11 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <deque>
 #include <string>
 #include <vector>
 
+#include "synth/benchmark/gain_file.h"
 #include "synth/benchmark/heat_plant.h"
 #include "synth/benchmark/sof.h"
 #include "synth/benchmark/sparse_lft_plant.h"
@@ -82,8 +89,8 @@ void BM_DensePoint(benchmark::State& state, const SparseLftPlant* p) {
   state.counters["sigma_max"] = sigma;
 }
 
-void BM_SparseNorm(benchmark::State& state, const SparseLftPlant* p) {
-  const ftc::lti::SparseLowRankSystem loop = OpenLoop(*p);
+void BM_SparseNorm(benchmark::State& state, const SparseLftPlant* p, const Eigen::MatrixXd* K) {
+  const ftc::lti::SparseLowRankSystem loop = p->CloseLoop(*K);
   ftc::lti::SparseHinfNormOptions o;
   o.certify_max_states = 0;
   ftc::lti::SparseHinfNormResult r;
@@ -91,19 +98,21 @@ void BM_SparseNorm(benchmark::State& state, const SparseLftPlant* p) {
     r = ftc::lti::SparseHinfNorm(loop, o);  // an opaque library call: nothing to keep alive
   }
   Counters(state, *p);
+  state.counters["gain"] = K->isZero(0.0) ? 0 : 1;
   state.counters["sampled_sup"] = r.sampled_norm;
   state.counters["peak_w"] = r.sampled_peak_frequency;
   state.counters["evaluations"] = r.evaluations;
 }
 
-void BM_DenseNorm(benchmark::State& state, const SparseLftPlant* p) {
-  const ftc::lti::StateSpace loop = OpenLoop(*p).ToDense();
+void BM_DenseNorm(benchmark::State& state, const SparseLftPlant* p, const Eigen::MatrixXd* K) {
+  const ftc::lti::StateSpace loop = p->CloseLoop(*K).ToDense();
   ftc::lti::HinfNormResult r{};
   for (auto _ : state) {
     r = ftc::lti::HinfNorm(loop);
   }
   Counters(state, *p);
-  state.counters["norm"] = r.norm;  // +inf for the open-loop-unstable HF2D plants
+  state.counters["gain"] = K->isZero(0.0) ? 0 : 1;
+  state.counters["norm"] = r.norm;  // +inf for an unstable loop
   state.counters["stable"] = r.stable ? 1 : 0;
 }
 
@@ -137,18 +146,29 @@ void BM_SofHeat(benchmark::State& state) {
   state.counters["certified"] = certified ? 1 : 0;
 }
 
-void Register(const std::vector<SparseLftPlant>& plants) {
+// The gain of each registered plant (kept alive for the benchmarks' whole run; a deque, so
+// that the pointers handed to the benchmarks stay valid as gains are added).
+std::deque<Eigen::MatrixXd>& Gains() {
+  static std::deque<Eigen::MatrixXd> gains;
+  return gains;
+}
+
+void Register(const std::vector<SparseLftPlant>& plants,
+              const std::vector<ftc::benchmark::NamedGain>& gains) {
   for (const SparseLftPlant& p : plants) {
     const SparseLftPlant* q = &p;
+    const auto* g = ftc::benchmark::FindGain(gains, p.name);
+    Gains().push_back(g != nullptr ? g->K : Eigen::MatrixXd::Zero(p.nu(), p.ny()));
+    const Eigen::MatrixXd* K = &Gains().back();
     benchmark::RegisterBenchmark(("BM_SparsePoint/" + p.name).c_str(), BM_SparsePoint, q)
         ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("BM_SparseNorm/" + p.name).c_str(), BM_SparseNorm, q)
+    benchmark::RegisterBenchmark(("BM_SparseNorm/" + p.name).c_str(), BM_SparseNorm, q, K)
         ->Unit(benchmark::kMillisecond)
         ->Iterations(1);
     if (p.nx() <= kDenseMaxStates) {
       benchmark::RegisterBenchmark(("BM_DensePoint/" + p.name).c_str(), BM_DensePoint, q)
           ->Unit(benchmark::kMillisecond);
-      benchmark::RegisterBenchmark(("BM_DenseNorm/" + p.name).c_str(), BM_DenseNorm, q)
+      benchmark::RegisterBenchmark(("BM_DenseNorm/" + p.name).c_str(), BM_DenseNorm, q, K)
           ->Unit(benchmark::kMillisecond)
           ->Iterations(1);
     }
@@ -166,8 +186,10 @@ int main(int argc, char** argv) {
       if (p.nx() > 1000) large.push_back(std::move(p));  // the medium ones are registered already
     }
   }
-  Register(medium);
-  Register(large);
+  const auto gains =
+      ftc::benchmark::LoadGainsFile(FTC_SOURCE_DIR "/bench/compleib/data/hf2d_medium_gains.txt");
+  Register(medium, gains);
+  Register(large, gains);
   benchmark::RegisterBenchmark("BM_SofHeat", BM_SofHeat)
       ->ArgsProduct({{1, 0}, {30, 60, 120, 240}})
       ->ArgNames({"sparse", "n"})

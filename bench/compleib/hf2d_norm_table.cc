@@ -8,10 +8,13 @@
 // and the process's peak resident memory so far (getrusage; monotone over the run, so run one
 // plant per process, --only NAME, for a per-plant figure).
 //
-//   hf2d_norm_table [--plants FILE] [--only NAME] [--certify-max-states N] [--gain ROWS]
+//   hf2d_norm_table [--plants FILE] [--only NAME] [--certify-max-states N]
+//                   [--gain ROWS | --gains FILE]
 //
 // --gain "k11 k12; k21 k22" closes the loop with that static gain (nu x ny, rows separated by
-// ';') instead of K = 0, for the plants of matching size (use with --only).
+// ';') instead of K = 0, for the plants of matching size (use with --only). --gains FILE takes
+// each plant's gain from a gains file (synth/benchmark/gain_file.h; K = 0 for a plant it does
+// not name), e.g. bench/compleib/data/hf2d_medium_gains.txt.
 //
 // Default file: bench/compleib/data/hf2d_medium.json (the nine medium plants).
 #include <fmt/format.h>
@@ -19,10 +22,10 @@
 
 #include <chrono>
 #include <cstdlib>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "synth/benchmark/gain_file.h"
 #include "synth/benchmark/sparse_lft_plant.h"
 #include "synth/io/input_error.h"
 #include "synth/lti/sparse_hinf_norm.h"
@@ -32,8 +35,8 @@
 #endif
 
 int main(int argc, char** argv) {
-  std::string plants = FTC_SOURCE_DIR "/bench/compleib/data/hf2d_medium.json", only;
-  std::vector<std::vector<double>> gain;
+  std::string plants = FTC_SOURCE_DIR "/bench/compleib/data/hf2d_medium.json", only, gain,
+              gains_file;
   ftc::lti::SparseHinfNormOptions options;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
@@ -43,20 +46,25 @@ int main(int argc, char** argv) {
       only = argv[i + 1];
     else if (a == "--certify-max-states")
       options.certify_max_states = std::atoi(argv[i + 1]);
-    else if (a == "--gain") {
-      std::stringstream rows(argv[i + 1]);
-      std::string row;
-      while (std::getline(rows, row, ';')) {
-        std::stringstream entries(row);
-        gain.emplace_back();
-        for (double x; entries >> x;) gain.back().push_back(x);
-      }
-    } else {
+    else if (a == "--gain")
+      gain = argv[i + 1];
+    else if (a == "--gains")
+      gains_file = argv[i + 1];
+    else {
       fmt::print(stderr, "unknown option {}\n", a);
       return 2;
     }
   }
+  if (!gain.empty() && !gains_file.empty()) {
+    fmt::print(stderr, "--gain and --gains exclude each other\n");
+    return 2;
+  }
   try {
+    std::vector<ftc::benchmark::NamedGain> gains;
+    if (!gains_file.empty()) gains = ftc::benchmark::LoadGainsFile(gains_file);
+    const Eigen::MatrixXd one_gain =
+        gain.empty() ? Eigen::MatrixXd()
+                     : ftc::benchmark::ParseGainRows(gain, "command line", 0, "--gain");
     const auto all = ftc::benchmark::LoadSparsePlantsFile(plants);
     fmt::print(
         "| plant | states | nonzeros | sampled sup sigma_max | peak w | dense certificate | "
@@ -65,13 +73,12 @@ int main(int argc, char** argv) {
     for (const auto& p : all) {
       if (!only.empty() && p.name != only) continue;
       Eigen::MatrixXd K = Eigen::MatrixXd::Zero(p.nu(), p.ny());
-      if (!gain.empty()) {
-        if (static_cast<int>(gain.size()) != p.nu() || static_cast<int>(gain[0].size()) != p.ny()) {
-          fmt::print(stderr, "--gain must be {} x {} for {}\n", p.nu(), p.ny(), p.name);
-          return 2;
-        }
-        for (int r = 0; r < p.nu(); ++r)
-          for (int c = 0; c < p.ny(); ++c) K(r, c) = gain[r].at(static_cast<std::size_t>(c));
+      if (const auto* g = ftc::benchmark::FindGain(gains, p.name)) K = g->K;
+      if (one_gain.size() > 0) K = one_gain;
+      if (K.rows() != p.nu() || K.cols() != p.ny()) {
+        fmt::print(stderr, "the gain for {} is {} x {}; it must be {} x {}\n", p.name, K.rows(),
+                   K.cols(), p.nu(), p.ny());
+        return 2;
       }
       const auto t0 = std::chrono::steady_clock::now();
       const auto r = ftc::lti::SparseHinfNorm(p.CloseLoop(K), options);
