@@ -25,8 +25,9 @@
 //
 // Algorithm ([BS] with the midpoint rule of [BB]):
 //   1. gamma_lb = max(sigma_max(D), sigma_max(G(0)), sigma_max(G(j w_p))) over the test
-//      frequencies w_p = |p| sqrt(max(1/4, 1 - 2 (Re p / |p|)^2)) of the poles p ([BS]),
-//      then a local maximisation of sigma_max(G(jw)) (Brent) around the best test frequency.
+//      frequencies w_p = |p| sqrt(max(1/4, 1 - 2 (Re p / |p|)^2)) of the poles p ([BS]; of
+//      at most max_test_frequencies of them, below), then a local maximisation of
+//      sigma_max(G(jw)) (Brent) around the best test frequency.
 //   2. gamma = (1 + 2 tol) gamma_lb ([BS]).
 //   3. The eigenvalues (no eigenvectors) of H(gamma), by default through Van Loan's square-
 //      reduced method (see HinfNormOptions); keep those with Im > 0 and
@@ -42,7 +43,8 @@
 // rounding (about 1e-14 relative away from resonances of damping < 1e-4).
 //
 // Preconditions: sys.Validate() is empty (std::invalid_argument otherwise);
-// 0 <= relative_tolerance < 1 and max_iterations >= 1 (std::invalid_argument otherwise).
+// 0 <= relative_tolerance < 1, max_iterations >= 1 and max_test_frequencies >= 0
+// (std::invalid_argument otherwise).
 // Stability: A is declared not asymptotically stable (norm = +inf) when some eigenvalue has
 // Re >= -1000 eps max|lambda(A)|, i.e. a pole on the axis within rounding counts as marginal,
 // as in SLICOT AB13DD. The state-space A is tested even where B or C hide an unstable mode.
@@ -75,6 +77,16 @@ struct HinfNormOptions {
   // Need 0 <= frequency_low < frequency_high (frequency_high may be +infinity).
   double frequency_low = 0.0;
   double frequency_high = std::numeric_limits<double>::infinity();
+  // Step 1 evaluates the test frequency of every pole (Im p >= 0) while there are at most this
+  // many; above, it evaluates at most this many, chosen by increasing damping ratio and one
+  // per half-power band (hinf_norm.cc, TestPoles). The test frequencies only seed gamma_lb:
+  // the certificate and the tolerance above do not depend on them, only the number of
+  // iterations does. The cap matters where an evaluation is costly against a Hamiltonian
+  // eigenvalue computation: each is O(n^2 nw), so n of them cost O(n^3 nw) against O(n^3) for
+  // an iteration. On a 256-state closed loop with 256 inputs (the HF2D9_M256 plant of
+  // bench/compleib, under load) the whole call took 243 evaluations and 18 s uncapped, 10
+  // evaluations and 3.3 s capped, to the same norm in one iteration each. Need >= 0.
+  int max_test_frequencies = 64;
 };
 
 struct HinfNormResult {

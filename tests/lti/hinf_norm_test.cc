@@ -255,6 +255,54 @@ TEST(HinfNorm, IterationCapReportsNotConverged) {
   EXPECT_NEAR(fr.MaxSingularValue(capped.peak_frequency), capped.norm, kRoundoffRel * capped.norm);
 }
 
+// A modal system: `pairs` 2 x 2 blocks with poles -zeta w +- j w sqrt(1 - zeta^2) (w log-uniform
+// in [1e-2, 1e2], zeta log-uniform in [1e-3, 1]) and `reals` real poles in [-1e2, -1e-2], then a
+// random orthogonal similarity so that A is full; B and C random.
+StateSpace ManyModes(int pairs, int reals, int nu, int ny, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-2.0, 2.0), z(-3.0, 0.0);
+  const int n = 2 * pairs + reals;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  for (int k = 0; k < pairs; ++k) {
+    const double w = std::pow(10.0, u(rng)), zeta = std::pow(10.0, z(rng)) * (1 - 1e-9);
+    const double re = -zeta * w, im = w * std::sqrt(1 - zeta * zeta);
+    A.block(2 * k, 2 * k, 2, 2) << re, im, -im, re;
+  }
+  for (int k = 2 * pairs; k < n; ++k) A(k, k) = -std::pow(10.0, u(rng));
+  const Eigen::MatrixXd Q = testing::RandomNormal(rng, n, n).householderQr().householderQ();
+  return StateSpace::Make(Q * A * Q.transpose(), testing::RandomNormal(rng, n, nu),
+                          testing::RandomNormal(rng, ny, n), Eigen::MatrixXd::Zero(ny, nu));
+}
+
+TEST(HinfNorm, FewerTestFrequenciesGiveTheSameNorm) {
+  // The test frequencies only seed the lower bound (HinfNormOptions::max_test_frequencies):
+  // with any cap, none included, the iteration ends at the same norm to the tolerance. 40 to
+  // 70 poles in the upper half-plane, damping ratios down to 1e-3 (peaks about 1e-3 w wide).
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    const int pairs = 20 + static_cast<int>(seed % 4) * 10, reals = 20;
+    const StateSpace sys = ManyModes(pairs, reals, 1 + static_cast<int>(seed % 3), 2, seed);
+    const HinfNormResult all = HinfNorm(sys, {.max_test_frequencies = 1000});
+    ASSERT_TRUE(all.converged) << "seed " << seed;
+    const FrequencyResponse fr(sys);
+    for (const int cap : {0, 4, 16}) {
+      const HinfNormResult r = HinfNorm(sys, {.max_test_frequencies = cap});
+      ASSERT_TRUE(r.converged) << "seed " << seed << " cap " << cap;
+      // Both are within (1 + 2 tol) of the supremum, so within 2 tol of each other.
+      EXPECT_NEAR(r.norm, all.norm, 2 * kNormRel * all.norm) << "seed " << seed << " cap " << cap;
+      EXPECT_NEAR(fr.MaxSingularValue(r.peak_frequency), r.norm, kRoundoffRel * r.norm)
+          << "seed " << seed << " cap " << cap;
+      // A poorer seed costs iterations, never the result: with quadratic convergence a few
+      // (at most 2 more here: 3 against 1 with no test frequency; cap 16 needs 1 in every case).
+      EXPECT_LE(r.iterations, all.iterations + 3) << "seed " << seed << " cap " << cap;
+    }
+  }
+  // The default cap (64) keeps every test frequency of a system with fewer poles: bit-identical.
+  const StateSpace small = ManyModes(20, 10, 2, 2, 99);
+  const HinfNormResult d = HinfNorm(small), u = HinfNorm(small, {.max_test_frequencies = 1000});
+  EXPECT_EQ(d.norm, u.norm);
+  EXPECT_EQ(d.evaluations, u.evaluations);
+}
+
 TEST(HinfNorm, InvariantUnderSimilarityAndScaling) {
   const StateSpace sys = RandomStable(8, 2, 3, 42, true);
   const HinfNormResult r = HinfNorm(sys);
@@ -297,6 +345,7 @@ TEST(HinfNorm, RejectsBadOptions) {
   EXPECT_THROW(HinfNorm(sys, {.relative_tolerance = -1.0}), std::invalid_argument);
   EXPECT_THROW(HinfNorm(sys, {.relative_tolerance = 1e-10, .max_iterations = 0}),
                std::invalid_argument);
+  EXPECT_THROW(HinfNorm(sys, {.max_test_frequencies = -1}), std::invalid_argument);
 }
 
 // Band-limited norms (HinfNormOptions::frequency_low/high, systune's Focus). Reference:
