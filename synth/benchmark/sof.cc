@@ -91,14 +91,21 @@ LftPlant AugmentForOrder(const LftPlant& p, int k) {
 std::vector<double> SofFrequencyGrid(const LftPlant& plant, int grid_points) {
   const Eigen::VectorXcd poles = lti::Poles(plant.A);
   double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
-  std::vector<double> mags;
   for (Eigen::Index i = 0; i < poles.size(); ++i) {
     const double m = std::abs(poles[i]);
     if (m > 0.0 && std::isfinite(m)) {
       lo = std::min(lo, m);
       hi = std::max(hi, m);
-      mags.push_back(m);
     }
+  }
+  // |p| of at most kMaxGridPoles representative poles (every pole of a plant with at most
+  // that many in the upper half-plane; a conjugate has the same |p|).
+  std::vector<double> mags;
+  for (const auto& p : lti::RepresentativePoles(
+           std::vector<std::complex<double>>(poles.data(), poles.data() + poles.size()),
+           kMaxGridPoles)) {
+    const double m = std::abs(p);
+    if (m > 0.0 && std::isfinite(m)) mags.push_back(m);
   }
   if (!(hi > 0.0)) lo = hi = 1.0;
   std::vector<double> grid{0.0};

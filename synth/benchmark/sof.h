@@ -146,7 +146,14 @@ LftPlant AugmentForOrder(const LftPlant& plant, int order);
 
 // The frequency grid SolveSof uses for a plant: 0, then grid_points log-spaced points from
 // 0.01 to 100 times the range of the open-loop pole magnitudes (1 rad/s where A has only
-// poles at the origin), then the pole magnitudes themselves.
+// poles at the origin), then the pole magnitudes themselves: of every pole while at most
+// kMaxGridPoles lie in the upper half-plane, else of kMaxGridPoles representative ones
+// (lti::RepresentativePoles: one per half-power band, lightly damped first). Each grid point
+// costs an O(nx^2 nw) evaluation per tuner evaluation, so a plant of hundreds of poles would
+// otherwise put hundreds of points on the grid (nx + 40 for the HF2D plants of 256 to 541
+// states); the exact-norm certificate and its peaks added to the grid, not the grid, make the
+// result.
+inline constexpr int kMaxGridPoles = 64;
 std::vector<double> SofFrequencyGrid(const LftPlant& plant, int grid_points);
 
 SofResult SolveSof(const LftPlant& plant, const SofOptions& options);

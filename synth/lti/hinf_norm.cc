@@ -13,6 +13,7 @@
 
 #include "synth/lti/frequency_response.h"
 #include "synth/lti/numerical_error.h"
+#include "synth/lti/poles.h"
 
 namespace ftc::lti {
 namespace {
@@ -590,32 +591,6 @@ HinfNormResult HinfNorm(const StateSpace& sys, const HinfNormOptions& options) {
 
 namespace {
 
-// The poles (Im p >= 0) whose test frequencies step 1 evaluates: all of them, in the order of
-// `poles`, while there are at most `cap`; otherwise (see HinfNormOptions::max_test_frequencies)
-// by increasing damping ratio zeta = |Re p| / |p|, each pole skipped whose modulus lies within a
-// factor 1 + min(zeta, 1/2) of a pole taken before it (inside that pole's half-power band,
-// [|p| (1 - zeta), |p| (1 + zeta)] for a light damping), and at most `cap` of them.
-std::vector<std::complex<double>> TestPoles(const std::vector<std::complex<double>>& poles,
-                                            int cap) {
-  std::vector<std::complex<double>> upper;
-  for (const auto& p : poles)
-    if (p.imag() >= 0.0) upper.push_back(p);
-  if (static_cast<int>(upper.size()) <= cap) return upper;
-  auto damping = [](const std::complex<double>& p) { return std::abs(p.real()) / std::abs(p); };
-  std::stable_sort(upper.begin(), upper.end(),
-                   [&](const auto& x, const auto& y) { return damping(x) < damping(y); });
-  std::vector<std::complex<double>> kept;
-  for (const auto& p : upper) {
-    if (static_cast<int>(kept.size()) >= cap) break;
-    const double band = std::log1p(std::min(damping(p), 0.5));
-    bool inside = false;
-    for (const auto& k : kept)
-      inside = inside || std::abs(std::log(std::abs(p) / std::abs(k))) <= band;
-    if (!inside) kept.push_back(p);
-  }
-  return kept;
-}
-
 // Steps 1-4 of HinfNorm on its balanced Hessenberg realisation `fr` with the poles of A.
 HinfNormResult LevelSets(const FrequencyResponse& fr,
                          const std::vector<std::complex<double>>& poles, double sigma_d,
@@ -633,7 +608,7 @@ HinfNormResult LevelSets(const FrequencyResponse& fr,
   Point best = to_infinity ? Point{kInf, sigma_d} : Point{high, gain(high)};
   double best_h = 0.0;  // bracket half-width for the local refinement at best.w
   if (const double g0 = gain(0.0); g0 > best.f) best = {0.0, g0};
-  for (const std::complex<double>& p : TestPoles(poles, options.max_test_frequencies)) {
+  for (const std::complex<double>& p : RepresentativePoles(poles, options.max_test_frequencies)) {
     const double mag = std::abs(p);
     const double rat = std::abs(p.real()) / mag;
     const double wp = mag * std::sqrt(std::max(0.25, 1.0 - 2.0 * rat * rat));  // test frequency

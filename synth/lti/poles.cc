@@ -59,6 +59,37 @@ std::vector<PoleInfo> Damp(const Eigen::MatrixXd& A) {
 
 std::vector<PoleInfo> Damp(const StateSpace& sys) { return Damp(sys.A); }
 
+std::vector<std::complex<double>> RepresentativePoles(
+    const std::vector<std::complex<double>>& poles, int cap) {
+  if (cap < 0) throw std::invalid_argument("RepresentativePoles: need cap >= 0");
+  std::vector<std::complex<double>> upper;
+  for (const auto& p : poles)
+    if (p.imag() >= 0.0) upper.push_back(p);
+  if (static_cast<int>(upper.size()) <= cap) return upper;
+  // |Re p| / |p|, and 1 for p = 0 (no resonance: the widest band).
+  auto damping = [](const std::complex<double>& p) {
+    const double m = std::abs(p);
+    return m > 0.0 ? std::abs(p.real()) / m : 1.0;
+  };
+  std::stable_sort(upper.begin(), upper.end(),
+                   [&](const auto& x, const auto& y) { return damping(x) < damping(y); });
+  std::vector<std::complex<double>> kept;
+  for (const auto& p : upper) {
+    if (static_cast<int>(kept.size()) >= cap) break;
+    const double band = std::log1p(std::min(damping(p), 0.5));
+    const double m = std::abs(p);
+    bool inside = false;
+    for (const auto& k : kept) {
+      const double mk = std::abs(k);
+      // log(0 / 0) is NaN: two poles at the origin are the same frequency.
+      inside = inside || (m == 0.0 && mk == 0.0) ||
+               (m > 0.0 && mk > 0.0 && std::abs(std::log(m / mk)) <= band);
+    }
+    if (!inside) kept.push_back(p);
+  }
+  return kept;
+}
+
 double SpectralAbscissa(const Eigen::MatrixXd& A) {
   const Eigen::VectorXcd p = Poles(A);
   double alpha = -std::numeric_limits<double>::infinity();

@@ -58,6 +58,17 @@ double SpectralAbscissa(const StateSpace& sys);
 bool IsStable(const Eigen::MatrixXd& A, double min_decay = 0.0);
 bool IsStable(const StateSpace& sys, double min_decay = 0.0);
 
+// A bounded set of poles that stand for all of them where a method samples the frequency
+// axis at pole frequencies (HinfNorm's test frequencies, SolveSof's grid): of `poles`, those
+// with Im p >= 0, in their given order, while there are at most `cap` of them; otherwise at
+// most `cap`, taken by increasing damping ratio zeta = |Re p| / |p| (stable order for ties),
+// each skipped whose modulus lies within a factor 1 + min(zeta, 1/2) of a pole taken before it
+// (inside that pole's half-power band, about [|p| (1 - zeta), |p| (1 + zeta)] for a light
+// damping, and within a factor 1.5 for well-damped and real poles). A pole at 0 is taken at
+// most once. Throws std::invalid_argument for cap < 0.
+std::vector<std::complex<double>> RepresentativePoles(
+    const std::vector<std::complex<double>>& poles, int cap);
+
 // The minimum damping ratio min_i zeta_i over all poles (MATLAB convention above);
 // +infinity for a 0 x 0 matrix.
 double MinDamping(const Eigen::MatrixXd& A);

@@ -1,15 +1,20 @@
 // SolveSof (synth/benchmark/sof.h) and the COMPleib plants loader (lft_plant.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
+#include "synth/benchmark/heat_plant.h"
 #include "synth/benchmark/lft_plant.h"
 #include "synth/benchmark/sof.h"
 #include "synth/io/input_error.h"
+#include "synth/lti/frequency_response.h"
 #include "synth/lti/hinf_norm.h"
 #include "synth/lti/interconnect.h"
+#include "synth/lti/poles.h"
 
 namespace ftc::benchmark {
 namespace {
@@ -164,6 +169,46 @@ TEST(SolveSof, OrderOneControllerClosesTheSameLoop) {
   EXPECT_NEAR(lti::HinfNorm(loop).norm, r.norm, 1e-9 * r.norm);
   // A first-order controller can do no worse than HIFOO's static one (2.2215833).
   EXPECT_LE(r.norm, 2.2215833 * 1.01);
+}
+
+// The grid of a small plant is 0, the log-spaced points and every |p|, sorted (as before the
+// cap: every COMPleib plant has far fewer than kMaxGridPoles poles).
+TEST(SofFrequencyGrid, EveryPoleMagnitudeOfASmallPlant) {
+  const LftPlant plant = Plant("AC2");
+  const std::vector<double> grid = SofFrequencyGrid(plant, 40);
+  const Eigen::VectorXcd poles = lti::Poles(plant.A);
+  std::vector<double> expected{0.0};
+  double lo = 1e300, hi = 0.0;
+  for (const auto& p : poles) {
+    if (std::abs(p) > 0.0) {
+      lo = std::min(lo, std::abs(p));
+      hi = std::max(hi, std::abs(p));
+      expected.push_back(std::abs(p));
+    }
+  }
+  for (const double w : lti::LogSpace(0.01 * lo, 100.0 * hi, 40)) expected.push_back(w);
+  std::sort(expected.begin(), expected.end());
+  expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+  EXPECT_EQ(grid, expected);
+}
+
+// A plant of 200 real poles (HeatPlant, synth/benchmark/heat_plant.h) gets at most
+// kMaxGridPoles of them on the grid, and every |p| is within a factor 1.5 of a grid point.
+TEST(SofFrequencyGrid, AtMostTheCapOfRepresentativePolesOfALargePlant) {
+  const LftPlant plant = HeatPlant(200).ToDense();
+  const std::vector<double> grid = SofFrequencyGrid(plant, 40);
+  EXPECT_LE(grid.size(), 1u + 40u + static_cast<std::size_t>(kMaxGridPoles));
+  EXPECT_EQ(grid.front(), 0.0);
+  EXPECT_TRUE(std::is_sorted(grid.begin(), grid.end()));
+  EXPECT_EQ(std::adjacent_find(grid.begin(), grid.end()), grid.end());  // no repeats
+  const Eigen::VectorXcd poles = lti::Poles(plant.A);
+  ASSERT_EQ(poles.size(), 200);
+  for (const auto& p : poles) {
+    bool near = false;
+    for (const double w : grid)
+      near = near || (w > 0.0 && std::abs(std::log(std::abs(p) / w)) <= std::log(1.5) + 1e-12);
+    EXPECT_TRUE(near) << p;
+  }
 }
 
 TEST(LftPlant, LoadsTheSixteenCompleibPlants) {

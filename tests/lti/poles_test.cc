@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace ftc::lti {
 namespace {
@@ -131,6 +132,64 @@ TEST(IsStable, StrictInequalityWithDecay) {
   EXPECT_FALSE(IsStable(SecondOrder(0.0, 1.0)));  // poles on the imaginary axis
   EXPECT_FALSE(IsStable(Eigen::MatrixXd::Zero(1, 1)));
   EXPECT_TRUE(IsStable(Eigen::MatrixXd(0, 0)));
+}
+
+// RepresentativePoles (the cap on pole-frequency sampling of HinfNorm and SolveSof).
+using Poles_t = std::vector<std::complex<double>>;
+double DampingOf(const std::complex<double>& p) {
+  return std::abs(p) > 0.0 ? std::abs(p.real()) / std::abs(p) : 1.0;
+}
+
+TEST(RepresentativePoles, AllUpperHalfPlanePolesInOrderUpToTheCap) {
+  const Poles_t poles{{-1, -2}, {-3, 0}, {-1, 2}, {-0.5, 0}, {0, 0}};
+  const Poles_t upper{{-3, 0}, {-1, 2}, {-0.5, 0}, {0, 0}};
+  EXPECT_EQ(RepresentativePoles(poles, 4), upper);
+  EXPECT_EQ(RepresentativePoles(poles, 100), upper);
+  EXPECT_TRUE(RepresentativePoles(poles, 0).empty());
+  EXPECT_TRUE(RepresentativePoles({}, 3).empty());
+  EXPECT_THROW(RepresentativePoles(poles, -1), std::invalid_argument);
+}
+
+TEST(RepresentativePoles, AboveTheCapOnePerHalfPowerBandLightlyDampedFirst) {
+  // 60 real poles log-spaced over 6 decades (a factor 1.26 apart) and 20 light resonances at
+  // 1..20 rad/s (zeta = 0.01, 2 to 100 % apart: each its own band).
+  Poles_t poles;
+  for (int k = 0; k < 60; ++k) poles.push_back({-std::pow(10.0, -2.0 + 0.1 * k), 0.0});
+  for (int k = 1; k <= 20; ++k) {
+    const double zeta = 0.01, wn = k;
+    poles.push_back({-zeta * wn, wn * std::sqrt(1 - zeta * zeta)});
+  }
+  const Poles_t kept = RepresentativePoles(poles, 79);
+  ASSERT_LE(kept.size(), 79u);
+  // The resonances come first (lowest damping), all of them.
+  for (int k = 0; k < 20; ++k) EXPECT_NEAR(std::abs(kept[k]), k + 1.0, 1e-12) << k;
+  // Covering: every pole lies within a factor 1 + min(zeta, 1/2) (its own damping) of a kept
+  // pole (relative slack 1e-12 for the rounding of logarithms).
+  for (const auto& p : poles) {
+    bool covered = false;
+    for (const auto& k : kept) {
+      covered = covered || std::abs(std::log(std::abs(p) / std::abs(k))) <=
+                               std::log1p(std::min(DampingOf(p), 0.5)) + 1e-12;
+    }
+    EXPECT_TRUE(covered) << p;
+  }
+  // No two kept poles share a band: each lies outside the band (of its own damping) of every
+  // pole kept before it, so the 60 real poles are thinned (to at most 6 / log10(1.5) + 1 = 35).
+  int real_kept = 0;
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    real_kept += kept[i].imag() == 0.0 ? 1 : 0;
+    for (std::size_t j = 0; j < i; ++j) {
+      EXPECT_GT(std::abs(std::log(std::abs(kept[i]) / std::abs(kept[j]))),
+                std::log1p(std::min(DampingOf(kept[i]), 0.5)))
+          << i << " " << j;
+    }
+  }
+  EXPECT_LE(real_kept, 35);
+  // With a small cap, the least damped first.
+  const Poles_t two = RepresentativePoles(poles, 2);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_NEAR(DampingOf(two[0]), 0.01, 1e-12);
+  EXPECT_NEAR(DampingOf(two[1]), 0.01, 1e-12);
 }
 
 }  // namespace
