@@ -78,7 +78,9 @@ int main(int argc, char** argv) {
   sof_cmd->add_option("--plant", sof.plant, "Only the plant of this name");
   sof_cmd->add_option("--order", sof.order, "Controller order (default 0: static)");
   sof_cmd->add_flag("--json", sof.json, "Print one JSON list instead of a table");
-  sof_cmd->add_option("--starts", sof.random_starts, "Random starts besides K = 0 (default 4)");
+  sof_cmd->add_option(
+      "--starts", sof.random_starts,
+      "Random starts besides K = 0 (default 4 on the dense path, 1 on the sparse one)");
   sof_cmd->add_option("--seed", sof.seed, "Seed of the random starts (default 1)");
   sof_cmd->add_option("--threads", sof.threads, "Threads (default: all cores)");
   sof_cmd->add_option("--solver", sof.solver, "Inner solver: slsqp (default) or ipopt");
