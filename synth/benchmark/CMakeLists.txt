@@ -8,6 +8,7 @@ ftc_add_library(benchmark
   sparse_sof.cc
   heat_plant.cc
   gain_file.cc
+  reference_results.cc
 )
 target_link_libraries(ftc_benchmark PUBLIC ftc::tuner ftc::goals ftc::io ftc::lti Threads::Threads
                       PRIVATE fmt::fmt)

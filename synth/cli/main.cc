@@ -84,6 +84,9 @@ int main(int argc, char** argv) {
   sof_cmd->add_option("--seed", sof.seed, "Seed of the random starts (default 1)");
   sof_cmd->add_option("--threads", sof.threads, "Threads (default: all cores)");
   sof_cmd->add_option("--solver", sof.solver, "Inner solver: slsqp (default) or ipopt");
+  sof_cmd->add_option("--reference", sof.reference_path,
+                      "Reference results (e.g. bench/compleib/data/hifoo_reference.txt): print "
+                      "a table of ours against them");
   sof_cmd->add_option("--path", sof.path,
                       "auto (default: the sparse solver for plants in triplet form), dense or "
                       "sparse");

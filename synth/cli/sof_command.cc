@@ -4,8 +4,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <vector>
 
 #include "synth/benchmark/lft_plant.h"
+#include "synth/benchmark/reference_results.h"
 #include "synth/benchmark/sof.h"
 #include "synth/benchmark/sparse_lft_plant.h"
 #include "synth/benchmark/sparse_sof.h"
@@ -16,6 +19,7 @@ namespace ftc::cli {
 namespace {
 
 constexpr const char* kCommandLine = "<command line>";
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 io::Json MatrixJson(const Eigen::MatrixXd& M) {
   io::Json rows = io::Json::MakeArray();
@@ -79,6 +83,54 @@ io::Json SparseItem(const benchmark::SparseLftPlant& plant, const benchmark::Spa
   item["K"] = MatrixJson(r.K);
   return item;
 }
+
+// --reference: the reference's norm and seconds beside ours, and their ratio (ours / theirs).
+void AddReference(io::Json& item, const benchmark::ReferenceResult* ref) {
+  if (ref == nullptr) return;
+  item["reference_norm"] = ref->norm;
+  item["reference_seconds"] = ref->seconds;
+}
+
+// The Markdown table of --reference (docs/benchmarks.md, "COMPleib"): one row per plant, then
+// the totals: the plants within 1 % of a finite reference norm (or below it), the seconds.
+class ReferenceTable {
+ public:
+  static std::string Header() {
+    return "| plant | nx | reference norm | ours | ratio | reference s | ours s |\n"
+           "|---|---:|---:|---:|---:|---:|---:|\n";
+  }
+  // norm: +inf for an unstable result.
+  std::string Row(const std::string& name, int nx, double norm, double seconds,
+                  const benchmark::ReferenceResult* ref) {
+    std::string ref_norm = "-", ratio = "-", ref_seconds = "-";
+    if (ref != nullptr) {
+      ref_norm = fmt::format("{:.8g}", ref->norm);
+      ref_seconds = fmt::format("{:.2f}", ref->seconds);
+      reference_seconds_ += ref->seconds;
+      if (std::isfinite(ref->norm)) {
+        ++compared_;
+        const double q = norm / ref->norm;
+        ratio = fmt::format("{:.4f}", q);
+        if (q <= 1.01) ++within_;
+      }
+    }
+    seconds_ += seconds;
+    return fmt::format(
+        "| {} | {} | {} | {} | {} | {} | {:.3f} |\n", name, nx, ref_norm,
+        std::isinf(norm) ? std::string("inf (unstable)") : fmt::format("{:.8g}", norm), ratio,
+        ref_seconds, seconds);
+  }
+  std::string Total() const {
+    return fmt::format(
+        "| total | | | | {} of {} within 1% | {:.2f} | {:.3f} |\n\n"
+        "speed-up (reference total / ours): {:.1f}x\n",
+        within_, compared_, reference_seconds_, seconds_, reference_seconds_ / seconds_);
+  }
+
+ private:
+  int within_ = 0, compared_ = 0;
+  double reference_seconds_ = 0.0, seconds_ = 0.0;
+};
 
 }  // namespace
 
@@ -149,23 +201,35 @@ SofOutcome RunSofCommand(const SofCommandOptions& o) {
     plants = std::move(chosen);
   }
 
+  std::vector<benchmark::ReferenceResult> references;
+  if (!o.reference_path.empty()) references = benchmark::LoadReferenceResults(o.reference_path);
+  const bool compare = !o.reference_path.empty();
+  ReferenceTable table;
+
   SofOutcome out;
   out.all_stable = true;
   io::Json list = io::Json::MakeArray();
   std::string text;
   if (!o.json) {
-    text += fmt::format("{:<8} {:>3} {:>5} {:>14} {:>9}  {}\n", "plant", "nx", "order", "norm",
-                        "seconds", "K");
+    text += compare ? ReferenceTable::Header()
+                    : fmt::format("{:<8} {:>3} {:>5} {:>14} {:>9}  {}\n", "plant", "nx", "order",
+                                  "norm", "seconds", "K");
   }
   double total = 0.0;
   for (const auto& any : plants) {
+    const benchmark::ReferenceResult* ref = benchmark::FindReference(references, any.name);
     if (any.sparse) {
       const benchmark::SparseSofResult r =
           benchmark::SolveSparseSof(any.sparse_plant, sparse_options);
       out.all_stable = out.all_stable && r.stable;
       total += r.seconds;
       if (o.json) {
-        list.push_back(SparseItem(any.sparse_plant, r));
+        io::Json item = SparseItem(any.sparse_plant, r);
+        AddReference(item, ref);
+        list.push_back(std::move(item));
+      } else if (compare) {
+        text +=
+            table.Row(any.name, any.sparse_plant.nx(), r.stable ? r.norm : kInf, r.seconds, ref);
       } else {
         text += fmt::format(
             "{:<8} {:>3} {:>5} {:>14} {:>9.3f}  {}  (sparse path, {})\n", any.name,
@@ -204,7 +268,10 @@ SofOutcome RunSofCommand(const SofCommandOptions& o) {
         c["D"] = MatrixJson(r.controller.D);
         item["controller"] = std::move(c);
       }
+      AddReference(item, ref);
       list.push_back(std::move(item));
+    } else if (compare) {
+      text += table.Row(plant.name, plant.nx(), r.norm, r.seconds, ref);
     } else {
       text += fmt::format(
           "{:<8} {:>3} {:>5} {:>14} {:>9.3f}  {}\n", plant.name, plant.nx(), o.order,
@@ -214,6 +281,8 @@ SofOutcome RunSofCommand(const SofCommandOptions& o) {
   }
   if (o.json) {
     out.text = list.Dump(2) + "\n";
+  } else if (compare) {
+    out.text = std::move(text) + table.Total();
   } else {
     text += fmt::format("total {:.3f} s for {} plant(s)\n", total, plants.size());
     out.text = std::move(text);

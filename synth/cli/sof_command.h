@@ -1,6 +1,7 @@
 #pragma once
 // `ftcsynth sof --plants FILE [--plant NAME] [--order K] [--json] [--starts N] [--seed S]
-// [--threads T] [--solver slsqp|ipopt] [--quiet]`: static-output-feedback (order 0) or
+// [--threads T] [--solver slsqp|ipopt] [--path P] [--reference FILE] [--quiet]`:
+// static-output-feedback (order 0) or
 // order-K H-infinity synthesis (synth/benchmark/sof.h) on every plant of a plants JSON file
 // (synth/benchmark/lft_plant.h, the COMPleib export format), or on the one named.
 //
@@ -35,6 +36,10 @@ struct SofCommandOptions {
   int threads = 0;
   std::string solver = "slsqp";
   std::string path = "auto";  // auto, dense or sparse
+  // A file of reference results (synth/benchmark/reference_results.h, e.g. HIFOO's): the text
+  // output becomes a Markdown table beside them (norms, ratio, seconds, totals), the JSON items
+  // get "reference_norm" and "reference_seconds". Empty: none.
+  std::string reference_path;
 };
 
 struct SofOutcome {

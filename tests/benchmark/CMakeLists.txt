@@ -3,3 +3,4 @@ ftc_add_test(benchmark_sparse_lft_plant_test SOURCES sparse_lft_plant_test.cc LI
 ftc_add_test(benchmark_sparse_sof_test SOURCES sparse_sof_test.cc LIBS ftc::benchmark)
 ftc_add_test(benchmark_heat_plant_test SOURCES heat_plant_test.cc LIBS ftc::benchmark)
 ftc_add_test(benchmark_gain_file_test SOURCES gain_file_test.cc LIBS ftc::benchmark)
+ftc_add_test(benchmark_reference_results_test SOURCES reference_results_test.cc LIBS ftc::benchmark)

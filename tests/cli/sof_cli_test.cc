@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "synth/benchmark/lft_plant.h"
 #include "synth/io/yaml_node.h"
@@ -47,6 +48,55 @@ TEST(SofCli, ProgressByDefaultQuietSilences) {
   // The same (seeded) result: the plant's row agrees but for its seconds column.
   EXPECT_EQ(RowWithoutSeconds(quiet.out), RowWithoutSeconds(loud.out));
   EXPECT_NE(RowWithoutSeconds(loud.out).find("NN2"), std::string::npos) << loud.out;
+}
+
+// --reference: a Markdown table of ours beside the reference file's results, with the totals;
+// the same norms as the plain run, and the reference columns copied from the file.
+TEST(SofCli, ReferenceTableBesideTheReferenceResults) {
+  const std::string ref = ::testing::TempDir() + "sof_reference.txt";
+  std::ofstream(ref) << "# plant nx norm recheck seconds\nNN2 2 2.2215833 2.2215833 0.05\n"
+                        "HE1 4 0.1 0.1 1.5\n";
+  const auto r = ftc::testing::RunCommand(kExe + " sof --plants " + kPlants +
+                                          " --plant NN2 --quiet --reference " + ref);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto plain =
+      ftc::testing::RunCommand(kExe + " sof --plants " + kPlants + " --plant NN2 --quiet --json");
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  const double norm = ftc::io::Node::LoadString(plain.out, "sof.json").At(0)["norm"].AsDouble();
+  std::istringstream in(r.out);
+  std::string header, rule, row, total;
+  std::getline(in, header);
+  std::getline(in, rule);
+  std::getline(in, row);
+  std::getline(in, total);
+  EXPECT_EQ(header, "| plant | nx | reference norm | ours | ratio | reference s | ours s |");
+  // | NN2 | 2 | 2.2215833 | <ours> | <ratio> | 0.05 | <seconds> |
+  std::vector<std::string> cells;
+  std::istringstream cut(row);
+  for (std::string c; std::getline(cut, c, '|');) {
+    const auto b = c.find_first_not_of(' '), e = c.find_last_not_of(' ');
+    if (b != std::string::npos) cells.push_back(c.substr(b, e - b + 1));
+  }
+  ASSERT_EQ(cells.size(), 7u) << row;
+  EXPECT_EQ(cells[0], "NN2");
+  EXPECT_EQ(cells[1], "2");
+  EXPECT_EQ(cells[2], "2.2215833");
+  EXPECT_NEAR(std::stod(cells[3]), norm, 1e-7 * norm);  // printed to 8 digits
+  EXPECT_NEAR(std::stod(cells[4]), norm / 2.2215833, 1e-4);
+  EXPECT_EQ(cells[5], "0.05");
+  const bool within = norm / 2.2215833 <= 1.01;
+  EXPECT_EQ(
+      total.rfind(
+          std::string("| total | | | | ") + (within ? "1" : "0") + " of 1 within 1% | 0.05 |", 0),
+      0u)
+      << total;
+  EXPECT_NE(r.out.find("speed-up (reference total / ours): "), std::string::npos) << r.out;
+  // A bad reference file is exit 2 with its file and line.
+  std::ofstream(ref) << "NN2 2 x 1 1\n";
+  const auto bad = ftc::testing::RunCommand(kExe + " sof --plants " + kPlants +
+                                            " --plant NN2 --quiet --reference " + ref);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find(ref + ":1: NN2:"), std::string::npos) << bad.err;
 }
 
 TEST(SofCli, JsonNormIsTheAttainedExactNormOfTheReturnedClosedLoop) {
