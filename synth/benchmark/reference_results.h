@@ -4,9 +4,9 @@
 //
 //   NAME  nx  norm  recheck_norm  seconds
 //
-// blank lines and lines starting with '#' skipped. norm is the reference tool's H-infinity norm,
-// "Inf" (or "inf") where it found no stabilising gain; recheck_norm an independent recomputation of it;
-// seconds its wall time. Any other line (a missing field, a field that is not a number, a
+// blank lines and lines starting with '#' skipped. norm is the reference tool's H-infinity
+// norm, "Inf" ("inf" and "+Inf" too) where it found no stabilising gain; recheck_norm an
+// independent recomputation of it, which may be "Inf" as well; seconds its wall time. Any other line (a missing field, a field that is not a number, a
 // negative time, a name given twice) is an io::InputError naming the file, the 1-based line,
 // the plant and the text.
 

@@ -84,7 +84,7 @@ io::Json SparseItem(const benchmark::SparseLftPlant& plant, const benchmark::Spa
   return item;
 }
 
-// --reference: the reference's norm and seconds beside ours, and their ratio (ours / theirs).
+// --reference with --json: the reference's norm and seconds in the plant's item.
 void AddReference(io::Json& item, const benchmark::ReferenceResult* ref) {
   if (ref == nullptr) return;
   item["reference_norm"] = ref->norm;

@@ -79,9 +79,9 @@ struct HinfNormOptions {
   double frequency_high = std::numeric_limits<double>::infinity();
   // Step 1 evaluates the test frequency of every pole (Im p >= 0) while there are at most this
   // many; above, it evaluates at most this many, chosen by increasing damping ratio and one
-  // per half-power band (lti::RepresentativePoles, poles.h). The test frequencies only seed gamma_lb:
-  // the certificate and the tolerance above do not depend on them, only the number of
-  // iterations does. The cap matters where an evaluation is costly against a Hamiltonian
+  // per half-power band (lti::RepresentativePoles, poles.h). The test frequencies only seed
+  // gamma_lb: the certificate and the tolerance above do not depend on them, only the number
+  // of iterations does. The cap matters where an evaluation is costly against a Hamiltonian
   // eigenvalue computation: each is O(n^2 nw), so n of them cost O(n^3 nw) against O(n^3) for
   // an iteration. On a 256-state closed loop with 256 inputs (the HF2D9_M256 plant of
   // bench/compleib, under load) the whole call took 243 evaluations and 18 s uncapped, 10

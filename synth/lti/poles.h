@@ -62,9 +62,10 @@ bool IsStable(const StateSpace& sys, double min_decay = 0.0);
 // axis at pole frequencies (HinfNorm's test frequencies, SolveSof's grid): of `poles`, those
 // with Im p >= 0, in their given order, while there are at most `cap` of them; otherwise at
 // most `cap`, taken by increasing damping ratio zeta = |Re p| / |p| (stable order for ties),
-// each skipped whose modulus lies within a factor 1 + min(zeta, 1/2) of a pole taken before it
-// (inside that pole's half-power band, about [|p| (1 - zeta), |p| (1 + zeta)] for a light
-// damping, and within a factor 1.5 for well-damped and real poles). A pole at 0 is taken at
+// each skipped whose modulus lies within a factor 1 + min(zeta, 1/2) (zeta its own) of a pole
+// taken before it: the taken pole then lies inside the skipped one's half-power band, about
+// [|p| (1 - zeta), |p| (1 + zeta)] for a light damping, or within a factor 1.5 of it for a
+// well-damped or real pole. A pole at 0 is taken at
 // most once. Throws std::invalid_argument for cap < 0.
 std::vector<std::complex<double>> RepresentativePoles(
     const std::vector<std::complex<double>>& poles, int cap);
