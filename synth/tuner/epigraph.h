@@ -49,16 +49,30 @@ struct EpigraphEvaluation {
   double max_abscissa = 0.0;  // max spectral abscissa over points
 };
 
-class Epigraph {
+// What the inner solvers (inner_solver.h) need of an epigraph problem: z = [x; t] with
+// num_params() entries of x, and the constraint rows c(z) <= 0 with their Jacobian. Besides the
+// tuning problem's form (Epigraph below), the sparse static-output-feedback solver poses one on
+// its own frequency set (synth/benchmark/sparse_sof.cc).
+class EpigraphProblem {
+ public:
+  virtual ~EpigraphProblem() = default;
+  virtual int num_params() const = 0;
+  virtual int num_constraints() const = 0;
+  // z = [x; t]. worst_soft is the objective's value at x (max over the soft rows' values),
+  // worst_hard the hard goals' (0 without), max_abscissa > 0 marks an unstable x.
+  virtual EpigraphEvaluation Evaluate(const Eigen::VectorXd& z, bool with_jacobian) const = 0;
+};
+
+class Epigraph : public EpigraphProblem {
  public:
   explicit Epigraph(const TuningProblem& problem, bool pointwise = false, bool exact_peak = false,
                     int threads = 1);
 
-  int num_params() const { return problem_.num_params; }
-  int num_constraints() const { return num_constraints_; }
+  int num_params() const override { return problem_.num_params; }
+  int num_constraints() const override { return num_constraints_; }
 
   // z = [x; t].
-  EpigraphEvaluation Evaluate(const Eigen::VectorXd& z, bool with_jacobian) const;
+  EpigraphEvaluation Evaluate(const Eigen::VectorXd& z, bool with_jacobian) const override;
 
  private:
   const TuningProblem& problem_;

@@ -18,7 +18,7 @@ namespace {
 // separately at the same point) and remembers the best point by the merit order.
 class Tracker {
  public:
-  explicit Tracker(const Epigraph& problem) : problem_(problem) {}
+  explicit Tracker(const EpigraphProblem& problem) : problem_(problem) {}
 
   // An evaluation is counted (and offered to the merit order and the stall history) exactly
   // when the point or the need for the Jacobian is new, as if each request without the
@@ -82,7 +82,7 @@ class Tracker {
     }
   }
 
-  const Epigraph& problem_;
+  const EpigraphProblem& problem_;
   Eigen::VectorXd z_;
   EpigraphEvaluation last_;
   bool has_ = false, requested_jacobian_ = false;
@@ -124,7 +124,7 @@ void NloptConstraints(unsigned m, double* result, unsigned nz, const double* z, 
   }
 }
 
-InnerResult SolveSlsqp(const Epigraph& problem, const Eigen::VectorXd& z0,
+InnerResult SolveSlsqp(const EpigraphProblem& problem, const Eigen::VectorXd& z0,
                        const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                        const InnerOptions& options) {
   const int n = problem.num_params();
@@ -171,7 +171,7 @@ InnerResult SolveSlsqp(const Epigraph& problem, const Eigen::VectorXd& z0,
 // Ipopt's TNLP over z = [x; t] with a dense Jacobian and a quasi-Newton Hessian.
 class EpigraphTnlp : public Ipopt::TNLP {
  public:
-  EpigraphTnlp(const Epigraph& problem, Tracker& tracker, const Eigen::VectorXd& z0,
+  EpigraphTnlp(const EpigraphProblem& problem, Tracker& tracker, const Eigen::VectorXd& z0,
                const Eigen::VectorXd& lower, const Eigen::VectorXd& upper)
       : problem_(problem), tracker_(tracker), z0_(z0), lower_(lower), upper_(upper) {}
 
@@ -248,13 +248,13 @@ class EpigraphTnlp : public Ipopt::TNLP {
   int status() const { return status_; }
 
  private:
-  const Epigraph& problem_;
+  const EpigraphProblem& problem_;
   Tracker& tracker_;
   Eigen::VectorXd z0_, lower_, upper_;
   int status_ = -1;
 };
 
-InnerResult SolveIpopt(const Epigraph& problem, const Eigen::VectorXd& z0,
+InnerResult SolveIpopt(const EpigraphProblem& problem, const Eigen::VectorXd& z0,
                        const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                        const InnerOptions& options) {
   const int n = problem.num_params();
@@ -287,7 +287,7 @@ InnerResult SolveIpopt(const Epigraph& problem, const Eigen::VectorXd& z0,
 
 }  // namespace
 
-InnerResult SolveInner(const Epigraph& problem, const Eigen::VectorXd& z0,
+InnerResult SolveInner(const EpigraphProblem& problem, const Eigen::VectorXd& z0,
                        const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                        const InnerOptions& options) {
   if (options.solver == Solver::kIpopt) return SolveIpopt(problem, z0, lower, upper, options);

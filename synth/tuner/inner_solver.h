@@ -43,7 +43,7 @@ struct InnerResult {
 };
 
 // `lower`/`upper` bound x (t is free). z0 = [x0; t0].
-InnerResult SolveInner(const Epigraph& problem, const Eigen::VectorXd& z0,
+InnerResult SolveInner(const EpigraphProblem& problem, const Eigen::VectorXd& z0,
                        const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                        const InnerOptions& options);
 

@@ -3,10 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "synth/lti/frequency_response.h"
+#include "synth/tuner/epigraph.h"
+#include "synth/tuner/inner_solver.h"
 #include "tests/testing/integrator_loop.h"
 
 namespace ftc::tuner {
@@ -206,6 +209,44 @@ TEST(InnerSolver, StallRuleStopsNoLaterAndNeverAboveTheStart) {
   EXPECT_LE(b.evaluations, a.evaluations);
   EXPECT_LE(b.worst_soft, start);
   EXPECT_LE(a.worst_soft, b.worst_soft);
+}
+
+// An epigraph problem of one's own (EpigraphProblem): minimise max(f1, f2) subject to
+// x2 >= 1/2, with f1 = (x1 - 1)^2 + x2^2 and f2 = (x1 + 1)^2 + x2^2. The max has a kink on
+// x1 = 0, where the minimax point lies: x = (0, 1/2), value 1.25. The constraint is passed as
+// the stability row (max_abscissa = 1/2 - x2, the merit order's violation).
+class TwoBowls : public EpigraphProblem {
+ public:
+  int num_params() const override { return 2; }
+  int num_constraints() const override { return 3; }
+  EpigraphEvaluation Evaluate(const Eigen::VectorXd& z, bool) const override {
+    const double x1 = z[0], x2 = z[1], t = z[2];
+    EpigraphEvaluation e;
+    const double f1 = (x1 - 1) * (x1 - 1) + x2 * x2, f2 = (x1 + 1) * (x1 + 1) + x2 * x2;
+    e.c.resize(3);
+    e.c << f1 - t, f2 - t, 0.5 - x2;
+    e.jacobian.resize(3, 3);
+    e.jacobian << 2 * (x1 - 1), 2 * x2, -1,  //
+        2 * (x1 + 1), 2 * x2, -1,            //
+        0, -1, 0;
+    e.worst_soft = std::max(f1, f2);
+    e.max_abscissa = 0.5 - x2;
+    return e;
+  }
+};
+
+TEST(InnerSolver, SolvesAnEpigraphProblemOfItsOwnAtTheKink) {
+  const TwoBowls problem;
+  Eigen::VectorXd z0(3);
+  z0 << 0.7, 2.0, 0.0;  // feasible in x; t is set by the solver
+  const Eigen::VectorXd bound = Eigen::VectorXd::Constant(2, 10.0);
+  InnerOptions o;
+  o.relative_tolerance = 1e-10;
+  const InnerResult r = SolveInner(problem, z0, -bound, bound, o);
+  EXPECT_NEAR(r.z[0], 0.0, 1e-6);
+  EXPECT_NEAR(r.z[1], 0.5, 1e-6);
+  EXPECT_NEAR(r.worst_soft, 1.25, 1e-8);
+  EXPECT_LE(r.violation, 1e-9);
 }
 
 TEST(Tuner, IpoptReachesTheSameOptimum) {
