@@ -17,12 +17,16 @@
 #include "synth/lti/sparse_frequency_response.h"
 #include "synth/lti/umfpack_lu.h"
 #include "synth/parallel/parallel_for.h"
+#include "synth/tuner/epigraph.h"
+#include "synth/tuner/inner_solver.h"
 #include "synth/tuner/nonsmooth_bfgs.h"
 
 namespace ftc::benchmark {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The epigraph step's stability row alpha(K) + kEpigraphDecay <= 0 (the tuner's min_decay).
+constexpr double kEpigraphDecay = 1e-7;
 
 using tuner::Bfgs;
 using tuner::BfgsResult;
@@ -202,6 +206,7 @@ class Start {
         int index, std::function<void(const std::string&)> progress)
       : plant_(plant),
         o_(options),
+        depth_(plant.nx() <= options.deep_max_states ? options.deep : options.shallow),
         b2_(plant.B2),
         c2_(plant.C2),
         sigma_(sigma),
@@ -353,6 +358,95 @@ class Start {
     return out;
   }
 
+  // Phase 2's epigraph rows at z = [x; t] (header): sigma_max(T_zw(K, j w_k)) / scale - t for
+  // every w_k of Omega, then alpha(K) + kEpigraphDecay (s = 1 rad/s), with their Jacobian. An x
+  // that is not stable (argument principle, gain bound) or where some w_k is a closed-loop
+  // pole gets the capped value tuner::kValueCap in every sigma row with a zero gradient in x,
+  // and max_abscissa >= 1: the solver's merit order ranks it below every stable point.
+  tuner::EpigraphEvaluation OmegaRows(const Eigen::VectorXd& z, double scale) {
+    const Eigen::Index n = z.size() - 1;
+    const Eigen::VectorXd x = z.head(n);
+    const double t = z[n];
+    const int m = static_cast<int>(points_.size());
+    tuner::EpigraphEvaluation e;
+    e.c.resize(m + 1);
+    e.jacobian = Eigen::MatrixXd::Zero(m + 1, n + 1);
+    e.jacobian.col(n).head(m).setConstant(-1.0);
+    const ValueAt a = Abscissa(x);
+    e.c[m] = std::isfinite(a.value) ? a.value + kEpigraphDecay : 1.0;
+    e.jacobian.row(m).head(n) = a.gradient.transpose();
+    e.max_abscissa = e.c[m];
+    bool ok = Stable(x);
+    if (ok) {
+      const Eigen::MatrixXd K = Unvec(x, nu_, ny_);
+      const Eigen::MatrixXd P = K * Eigen::MatrixXd(plant_.C2), Q = K * Eigen::MatrixXd(plant_.D21);
+      e.worst_soft = -kInf;
+      for (int k = 0; k < m && ok; ++k) {
+        FrequencyPoint& p = points_[static_cast<std::size_t>(k)];
+        try {
+          p.fr->SetUpdate(P, Q);
+        } catch (const lti::EvaluatedAtPole&) {
+          ok = false;
+          break;
+        }
+        const lti::SingularTriple tr =
+            p.fr->FactoredMaxSingularTriple(p.v.size() > 0 ? &p.v : nullptr);
+        p.v = tr.v;
+        e.c[k] = tr.sigma / scale - t;
+        e.jacobian.row(k).head(n) =
+            Vec(plant_.SigmaGradient(*p.fr, tr.u, tr.v)).transpose() / scale;
+        e.worst_soft = std::max(e.worst_soft, tr.sigma / scale);
+      }
+    }
+    if (!ok) {
+      e.c.head(m).setConstant(tuner::kValueCap - t);
+      e.jacobian.topLeftCorner(m, n).setZero();
+      e.worst_soft = tuner::kValueCap;
+      e.max_abscissa = std::max(e.max_abscissa, 1.0);
+    }
+    return e;
+  }
+
+  // The epigraph step from y with f(y) = fy on Omega (header, phase 2): SLSQP on the rows of
+  // OmegaRows, values in units of fy; its best point when that lowers f on Omega, else y.
+  struct StepResult {
+    Eigen::VectorXd x;
+    double value = kInf;  // f on Omega at x
+    int evaluations = 0;
+    std::string status = "off";
+  };
+  StepResult EpigraphStep(const Eigen::VectorXd& y, double fy) {
+    StepResult out{y, fy};
+    if (depth_.epigraph.max_evaluations <= 0 || !(fy > 0.0) || !std::isfinite(fy)) return out;
+    struct Rows : tuner::EpigraphProblem {
+      Start* start;
+      double scale;
+      int n, m;
+      int num_params() const override { return n; }
+      int num_constraints() const override { return m; }
+      tuner::EpigraphEvaluation Evaluate(const Eigen::VectorXd& z, bool) const override {
+        return start->OmegaRows(z, scale);
+      }
+    } rows;
+    rows.start = this;
+    rows.scale = fy;
+    rows.n = static_cast<int>(y.size());
+    rows.m = static_cast<int>(points_.size()) + 1;
+    Eigen::VectorXd z0(y.size() + 1);
+    z0 << y, 1.0;
+    const Eigen::VectorXd bound = Eigen::VectorXd::Constant(y.size(), o_.gain_bound);
+    const tuner::InnerResult r = tuner::SolveInner(rows, z0, -bound, bound, depth_.epigraph);
+    out.evaluations = r.evaluations;
+    out.status = r.status;
+    const Eigen::VectorXd x = r.z.head(y.size());
+    const double fx = Norm(x).value;
+    if (fx < fy) {
+      out.x = x;
+      out.value = fx;
+    }
+    return out;
+  }
+
   // Adds w to Omega (factored once) unless it is there already.
   void AddFrequency(double w) {
     if (!std::isfinite(w) || w < 0.0) return;
@@ -380,7 +474,7 @@ class Start {
   int AddPeaks(const lti::SparseHinfNormResult& s) {
     const std::size_t had = points_.size();
     auto add = [&](double w) {
-      if (static_cast<int>(points_.size()) < o_.max_frequencies) AddFrequency(w);
+      if (static_cast<int>(points_.size()) < depth_.max_frequencies) AddFrequency(w);
     };
     add(s.peak_frequency);
     for (const auto& p : s.local_peaks) {
@@ -402,26 +496,32 @@ class Start {
     value_ = s.norm;  // the best sweep so far, at x_
     AddPeaks(s);
     Eigen::VectorXd from = x_;
-    for (int round = 0; round <= o_.outer_rounds; ++round) {
+    for (int round = 0; round <= depth_.outer_rounds; ++round) {
       const auto tr = std::chrono::steady_clock::now();
       const double before = Norm(from).value;
       const BfgsResult b =
           Bfgs([&](const Eigen::VectorXd& z) { return Norm(z); }, from, -kInf, o_.bfgs_iterations,
                o_.bfgs_tolerance, o_.bfgs_stall, std::max(1.0, from.cwiseAbs().maxCoeff()), 1);
-      const Eigen::VectorXd y = b.value <= before ? b.x : from;
+      const double fb = std::min(before, b.value);
+      const StepResult step = EpigraphStep(b.value <= before ? b.x : from, fb);
+      const Eigen::VectorXd& y = step.x;
       s = Sweep(y);
       const bool better = s.norm < value_;
+      const std::string epigraph = depth_.epigraph.max_evaluations > 0
+                                       ? fmt::format(", epigraph -> {:.8g} ({} evaluations, {})",
+                                                     step.value, step.evaluations, step.status)
+                                       : "";
       Progress(fmt::format(
           "round {}: max over {} frequencies {:.8g} -> {:.8g} ({} evaluations, {} iterations, "
-          "{}); sweep {:.8g} at w = {:.6g}{}; {:.1f} s",
-          round, points_.size(), before, std::min(before, b.value), b.evaluations, b.iterations,
-          b.reason, s.norm, s.peak_frequency, better ? "" : " (not kept)", Seconds(tr)));
+          "{}){}; sweep {:.8g} at w = {:.6g}{}; {:.1f} s",
+          round, points_.size(), before, fb, b.evaluations, b.iterations, b.reason, epigraph,
+          s.norm, s.peak_frequency, better ? "" : " (not kept)", Seconds(tr)));
       if (better) {
         x_ = y;
         value_ = s.norm;
       }
       // Omega agrees with the sweep at y: converged.
-      if (!(s.norm > std::min(before, b.value) * (1.0 + o_.sweep_gain))) break;
+      if (!(s.norm > step.value * (1.0 + o_.sweep_gain))) break;
       if (AddPeaks(s) == 0) break;  // nothing new to add (or Omega full)
       from = x_;
     }
@@ -449,6 +549,7 @@ class Start {
 
   const SparseLftPlant& plant_;
   const SparseSofOptions& o_;
+  const SparseSearchDepth& depth_;
   const Eigen::MatrixXd b2_, c2_;
   const double sigma_;
   std::vector<std::unique_ptr<lti::SparseLowRankEigs>> tracked_;  // the real shift sigma first
@@ -518,6 +619,8 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
       c += std::abs(it.value());
     a1 = std::max(a1, c);
   }
+  const bool deep = plant.nx() <= options.deep_max_states;
+  const SparseSearchDepth& depth = deep ? options.deep : options.shallow;
   const NyquistCount nyquist(plant, out.open_loop_unstable,
                              1e-3 * std::max(std::min(smallest, 1.0), 1e-12),
                              10.0 * std::max(a1, 1.0), options.nyquist_points_per_decade);
@@ -525,10 +628,11 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
   progress(fmt::format(
       "{}: {} states, {} nonzeros; open loop: abscissa {:.6g}, {} eigenvalue(s) "
       "in the right half-plane; shift {:.6g}{}; {} argument-principle samples, "
-      "{:.1f} s",
+      "{:.1f} s; {} search: up to {} rounds, {} frequencies{}",
       plant.name, plant.nx(), plant.nonzeros(), a0, out.open_loop_unstable, out.shift,
       open_shifts.empty() ? "" : fmt::format(" and {} off the real axis", open_shifts.size()),
-      nyquist.samples(), Seconds(tn)));
+      nyquist.samples(), Seconds(tn), deep ? "deep" : "shallow", depth.outer_rounds + 1,
+      depth.max_frequencies, depth.epigraph.max_evaluations > 0 ? ", epigraph step" : ""));
 
   const std::vector<Eigen::VectorXd> starts = SofStartPoints(
       n, options.random_starts, options.start_scale, options.gain_bound, options.seed);

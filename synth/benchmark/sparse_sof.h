@@ -50,12 +50,21 @@
 //            max(1, |K|_inf), a generator seeded with (seed, start).
 //   phase 2: nonsmooth BFGS on f(K) = max_{w in Omega} sigma_max(T_zw(K, jw)) (+inf unless
 //            K is stable, above), gradient d sigma / dK at the
-//            maximising frequency (SparseLftPlant::SigmaGradient, two solves). Omega starts as
+//            maximising frequency (SparseLftPlant::SigmaGradient, two solves), then (in the
+//            deep search, SparseSearchDepth below) the epigraph step from its point: SLSQP
+//            (tuner::SolveInner, the depth's `epigraph` options) on
+//              minimise t  s.t.  sigma_max(T_zw(K, j w_k)) / f0 - t <= 0  (w_k in Omega),
+//                                alpha(K) + 1e-7 <= 0,
+//            f0 the value where the step starts, every peak of Omega a smooth row of its own.
+//            BFGS on the max stops at a kink where two peaks of Omega are equal; SQP on the
+//            rows moves along it (as the dense path's pointwise epigraph). The step's best
+//            point by the merit order (stable first) is kept when it lowers f. Omega starts as
 //            {0, the peak of a sweep at the phase-1 gain}; every frequency of Omega keeps its
 //            LU of jwI - A, so an evaluation costs no factorisation, only Lanczos steps
-//            warm-started from that frequency's previous right singular vector. After each BFGS
-//            run a sweep (lti::SparseHinfNorm with `sweep` options, no certificate) at its best
-//            K; the start keeps the K of the lowest sweep so far. When the sweep's peak exceeds
+//            warm-started from that frequency's previous right singular vector. After each
+//            round (BFGS and the epigraph step) a sweep (lti::SparseHinfNorm with `sweep`
+//            options, no certificate) at its best K; the start keeps the K of the lowest sweep
+//            so far. When the sweep's peak exceeds
 //            f(K) by more than the relative sweep_gain, its peak and its refined local maxima
 //            above half of it join Omega (at most max_frequencies) and BFGS runs again from the
 //            kept K (an outer approximation of the sup over w, at most outer_rounds times).
@@ -76,8 +85,36 @@
 #include "synth/benchmark/sparse_lft_plant.h"
 #include "synth/lti/sparse_eigs.h"
 #include "synth/lti/sparse_hinf_norm.h"
+#include "synth/tuner/inner_solver.h"
 
 namespace ftc::benchmark {
+
+// How far phase 2 searches (header): at most outer_rounds rounds after the first, an Omega of
+// at most max_frequencies (each keeps one LU of jwI - A), and the epigraph step after each
+// BFGS run (epigraph.max_evaluations 0: off). A round costs about a second at 256-541 states
+// and about a minute at 4,489 (a sweep of about 80 LUs, a few hundred evaluations of a few
+// Lanczos runs each, more as Omega grows). The deep search (12 rounds, 24 frequencies, the
+// epigraph step) lowered the norm of seven of the nine medium HF2D plants (HF2D1_M316 and
+// HF2D1_M541 by 7-8 %), raised one by 0.07 %, at 1.5-4 times the CPU time. On the 4,489-state
+// HF2D5 its first six rounds took 280 s for start 0 alone, against 493 s for both starts of
+// the whole shallow search: two starts of 13 rounds would not fit the large plants' budget of
+// 10 minutes on two cores. So plants above deep_max_states keep the shallow search
+// (docs/decisions.md).
+struct SparseSearchDepth {
+  int outer_rounds = 6;
+  int max_frequencies = 12;
+  // SLSQP with the dense path's settings (sof.h) where on: x tolerance 1e-8, stopped when 50
+  // evaluations lower the best value by at most 0.1 %.
+  tuner::InnerOptions epigraph{tuner::Solver::kSlsqp, 0, 1e-8, 50, 1e-3};
+
+  static SparseSearchDepth Deep() {
+    SparseSearchDepth d;
+    d.outer_rounds = 12;
+    d.max_frequencies = 24;
+    d.epigraph.max_evaluations = 400;
+    return d;
+  }
+};
 
 struct SparseSofOptions {
   int random_starts = 1;  // besides the start K = 0
@@ -97,9 +134,12 @@ struct SparseSofOptions {
   int bfgs_iterations = 200;
   double bfgs_tolerance = 1e-6;
   int bfgs_stall = 5;
-  int outer_rounds = 6;
   double sweep_gain = 1e-4;
-  int max_frequencies = 12;            // the size of Omega (each frequency keeps one LU)
+  // How far phase 2 searches: `deep` for plants of at most deep_max_states states, `shallow`
+  // above (see SparseSearchDepth).
+  int deep_max_states = 600;
+  SparseSearchDepth deep = SparseSearchDepth::Deep();
+  SparseSearchDepth shallow;
   int nyquist_points_per_decade = 10;  // the argument principle's first grid
   lti::SparseHinfNormOptions sweep = DefaultSweep();
   lti::SparseHinfNormOptions final_norm;  // the defaults: dense certificate up to 600 states

@@ -58,7 +58,7 @@ TEST(SparseSof, FarUnstablePairIsCountedAndStabilised) {
   SparseSofOptions so;
   so.random_starts = 1;
   so.threads = 1;
-  so.outer_rounds = 1;
+  so.deep.outer_rounds = 1;
   const SparseSofResult s = SolveSparseSof(p, so);
   EXPECT_EQ(s.open_loop_unstable, 3);
   EXPECT_NEAR(s.open_loop_abscissa, 0.5, 1e-8);
@@ -80,7 +80,7 @@ TEST(SparseSof, EveryStartEndsStableByDenseEigenvalues) {
     so.start_scale = 3.0;
     so.seed = seed;
     so.threads = 1;
-    so.outer_rounds = 1;
+    so.deep.outer_rounds = 1;
     const SparseSofResult s = SolveSparseSof(p, so);
     ASSERT_TRUE(s.stable) << seed;
     EXPECT_LT(DenseAbscissa(p, s.K), 0.0) << seed;
@@ -92,7 +92,7 @@ TEST(SparseSof, SameBytesTwiceAndForAnyThreadCount) {
   const SparseLftPlant p = HeatPlant(30);
   SparseSofOptions so;
   so.random_starts = 1;
-  so.outer_rounds = 1;
+  so.deep.outer_rounds = 1;
   so.threads = 1;
   const SparseSofResult a = SolveSparseSof(p, so);
   so.threads = 2;
@@ -101,6 +101,25 @@ TEST(SparseSof, SameBytesTwiceAndForAnyThreadCount) {
   EXPECT_EQ(std::memcmp(a.K.data(), b.K.data(), sizeof(double) * a.K.size()), 0);
   EXPECT_EQ(a.norm, b.norm);
   EXPECT_EQ(a.best_start, b.best_start);
+}
+
+TEST(SparseSof, PlantsAboveDeepMaxStatesGetTheShallowSearch) {
+  // The depth is chosen by the plant's size alone: a 30-state plant with deep_max_states = 29
+  // runs the shallow search, the same bytes as with the deep search set to the shallow one.
+  const SparseLftPlant p = HeatPlant(30);
+  SparseSofOptions a;
+  a.random_starts = 0;
+  a.threads = 1;
+  a.deep_max_states = 29;
+  SparseSofOptions b = a;
+  b.deep_max_states = 30;
+  b.deep = SparseSearchDepth();
+  const SparseSofResult ra = SolveSparseSof(p, a);
+  const SparseSofResult rb = SolveSparseSof(p, b);
+  ASSERT_TRUE(ra.stable);
+  ASSERT_EQ(ra.K.size(), rb.K.size());
+  EXPECT_EQ(std::memcmp(ra.K.data(), rb.K.data(), sizeof(double) * ra.K.size()), 0);
+  EXPECT_EQ(ra.evaluations, rb.evaluations);
 }
 
 }  // namespace
