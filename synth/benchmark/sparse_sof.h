@@ -94,8 +94,8 @@ namespace ftc::benchmark {
 // BFGS run (epigraph.max_evaluations 0: off). A round costs about a second at 256-541 states
 // and about a minute at 4,489 (a sweep of about 80 LUs, a few hundred evaluations of a few
 // Lanczos runs each, more as Omega grows). The deep search (12 rounds, 24 frequencies, the
-// epigraph step) lowered the norm of seven of the nine medium HF2D plants (HF2D1_M316 and
-// HF2D1_M541 by 7-8 %), raised one by 0.07 %, at 1.5-4 times the CPU time. On the 4,489-state
+// epigraph step) lowered the norm of eight of the nine medium HF2D plants (HF2D1_M316 and
+// HF2D1_M541 by 7-8 %) and raised one by 0.07 %, at 1.3-3.1 times the CPU time. On the 4,489-state
 // HF2D5 its first six rounds took 280 s for start 0 alone, against 493 s for both starts of
 // the whole shallow search: two starts of 13 rounds would not fit the large plants' budget of
 // 10 minutes on two cores. So plants above deep_max_states keep the shallow search
