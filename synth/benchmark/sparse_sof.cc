@@ -243,12 +243,16 @@ class Start {
     return best;
   }
 
-  // Abscissa and its gradient (phase 1's objective).
-  ValueAt Abscissa(const Eigen::VectorXd& x) {
-    ++evaluations_;
+  // Abscissa and its gradient (phase 1's objective, and the epigraph step's stability row);
+  // Abscissa counts one objective evaluation, AbscissaWithGradient none.
+  ValueAt AbscissaWithGradient(const Eigen::VectorXd& x) const {
     const lti::RightmostEigen e = Rightmost(x, true);
     if (!std::isfinite(e.value.real())) return {kInf, Eigen::VectorXd::Zero(x.size())};
     return {e.value.real(), Vec(e.gradient)};
+  }
+  ValueAt Abscissa(const Eigen::VectorXd& x) {
+    ++evaluations_;
+    return AbscissaWithGradient(x);
   }
 
   double AbscissaValue(const Eigen::VectorXd& x) const { return Rightmost(x, false).value.real(); }
@@ -359,11 +363,14 @@ class Start {
   }
 
   // Phase 2's epigraph rows at z = [x; t] (header): sigma_max(T_zw(K, j w_k)) / scale - t for
-  // every w_k of Omega, then alpha(K) + kEpigraphDecay (s = 1 rad/s), with their Jacobian. An x
-  // that is not stable (argument principle, gain bound) or where some w_k is a closed-loop
-  // pole gets the capped value tuner::kValueCap in every sigma row with a zero gradient in x,
-  // and max_abscissa >= 1: the solver's merit order ranks it below every stable point.
+  // every w_k of Omega, then alpha(K) + kEpigraphDecay (s = 1 rad/s), with their Jacobian;
+  // max_abscissa is alpha(K) itself (as in tuner::Epigraph). An x that is not stable (argument
+  // principle, gain bound), where some w_k is a closed-loop pole or where some sigma_max is
+  // not finite and below the cap gets the capped value tuner::kValueCap in every sigma row with
+  // a zero gradient in x, and max_abscissa >= 1: the solver's merit order (smaller violation
+  // first) ranks it below every stable point. One objective evaluation.
   tuner::EpigraphEvaluation OmegaRows(const Eigen::VectorXd& z, double scale) {
+    ++evaluations_;
     const Eigen::Index n = z.size() - 1;
     const Eigen::VectorXd x = z.head(n);
     const double t = z[n];
@@ -372,10 +379,10 @@ class Start {
     e.c.resize(m + 1);
     e.jacobian = Eigen::MatrixXd::Zero(m + 1, n + 1);
     e.jacobian.col(n).head(m).setConstant(-1.0);
-    const ValueAt a = Abscissa(x);
+    const ValueAt a = AbscissaWithGradient(x);
     e.c[m] = std::isfinite(a.value) ? a.value + kEpigraphDecay : 1.0;
     e.jacobian.row(m).head(n) = a.gradient.transpose();
-    e.max_abscissa = e.c[m];
+    e.max_abscissa = std::isfinite(a.value) ? a.value : 1.0;
     bool ok = Stable(x);
     if (ok) {
       const Eigen::MatrixXd K = Unvec(x, nu_, ny_);
@@ -392,6 +399,10 @@ class Start {
         const lti::SingularTriple tr =
             p.fr->FactoredMaxSingularTriple(p.v.size() > 0 ? &p.v : nullptr);
         p.v = tr.v;
+        if (!(tr.sigma / scale < tuner::kValueCap)) {  // NaN, or at the cap
+          ok = false;
+          break;
+        }
         e.c[k] = tr.sigma / scale - t;
         e.jacobian.row(k).head(n) =
             Vec(plant_.SigmaGradient(*p.fr, tr.u, tr.v)).transpose() / scale;
@@ -407,12 +418,13 @@ class Start {
     return e;
   }
 
-  // The epigraph step from y with f(y) = fy on Omega (header, phase 2): SLSQP on the rows of
-  // OmegaRows, values in units of fy; its best point when that lowers f on Omega, else y.
+  // The epigraph step from y with f(y) = fy on Omega (header, phase 2): the depth's epigraph
+  // solver (SLSQP by default) on the rows of OmegaRows, values in units of fy; its best point
+  // when f on Omega there (one more evaluation) is below fy, else y.
   struct StepResult {
     Eigen::VectorXd x;
     double value = kInf;  // f on Omega at x
-    int evaluations = 0;
+    int evaluations = 0;  // the solver's (a repeated request at one point counts again)
     std::string status = "off";
   };
   StepResult EpigraphStep(const Eigen::VectorXd& y, double fy) {

@@ -23,7 +23,8 @@
 //   abscissa alpha(K): the rightmost, over the tracked shifts, of the SparseEigsOptions::wanted
 //            eigenvalues of A + B2 K C2 nearest each shift, by shift-invert Arnoldi
 //            (sparse_eigs.h says what this does and does not check), with its gradient from the
-//            left and right eigenvectors: phase 1's objective only. The tracked shifts are sigma,
+//            left and right eigenvectors: phase 1's objective, and a row of phase 2's epigraph
+//            step. The tracked shifts are sigma,
 //            the open-loop scan's shifts off the real axis that found an unstable eigenvalue,
 //            and those that phase 1 adds (below), at most max_tracked_shifts.
 //   stable:  by the argument principle, det(sI - A_cl) = det(sI - A) det(I - K T22(s)),
@@ -50,24 +51,26 @@
 //            max(1, |K|_inf), a generator seeded with (seed, start).
 //   phase 2: nonsmooth BFGS on f(K) = max_{w in Omega} sigma_max(T_zw(K, jw)) (+inf unless
 //            K is stable, above), gradient d sigma / dK at the
-//            maximising frequency (SparseLftPlant::SigmaGradient, two solves), then (in the
-//            deep search, SparseSearchDepth below) the epigraph step from its point: SLSQP
-//            (tuner::SolveInner, the depth's `epigraph` options) on
+//            maximising frequency (SparseLftPlant::SigmaGradient, two solves), then (where
+//            the depth's epigraph.max_evaluations > 0: the deep search, SparseSearchDepth
+//            below) the epigraph step from its point: tuner::SolveInner with the depth's
+//            `epigraph` options (SLSQP) on
 //              minimise t  s.t.  sigma_max(T_zw(K, j w_k)) / f0 - t <= 0  (w_k in Omega),
 //                                alpha(K) + 1e-7 <= 0,
 //            f0 the value where the step starts, every peak of Omega a smooth row of its own.
 //            BFGS on the max stops at a kink where two peaks of Omega are equal; SQP on the
-//            rows moves along it (as the dense path's pointwise epigraph). The step's best
-//            point by the merit order (stable first) is kept when it lowers f. Omega starts as
-//            {0, the peak of a sweep at the phase-1 gain}; every frequency of Omega keeps its
-//            LU of jwI - A, so an evaluation costs no factorisation, only Lanczos steps
-//            warm-started from that frequency's previous right singular vector. After each
-//            round (BFGS and the epigraph step) a sweep (lti::SparseHinfNorm with `sweep`
-//            options, no certificate) at its best K; the start keeps the K of the lowest sweep
-//            so far. When the sweep's peak exceeds
-//            f(K) by more than the relative sweep_gain, its peak and its refined local maxima
-//            above half of it join Omega (at most max_frequencies) and BFGS runs again from the
-//            kept K (an outer approximation of the sup over w, at most outer_rounds times).
+//            rows moves along it (as the dense path's pointwise epigraph). The solver's best
+//            point by its merit order (smallest violation of the abscissa row first, a point
+//            that the argument principle finds unstable last) is kept when it lowers f.
+//            Omega starts as {0, the peak of a sweep at the phase-1 gain}; every frequency of
+//            Omega keeps its LU of jwI - A, so an evaluation costs no factorisation, only
+//            Lanczos steps warm-started from that frequency's previous right singular vector.
+//            After each round (BFGS and the epigraph step) a sweep (lti::SparseHinfNorm with
+//            `sweep` options, no certificate) at its best K; the start keeps the K of the
+//            lowest sweep so far. When the sweep's peak exceeds f(K) by more than the relative
+//            sweep_gain, its peak and its refined local maxima above half of it join Omega
+//            (at most max_frequencies) and the next round starts from the kept K (an outer
+//            approximation of the sup over w, at most outer_rounds more rounds).
 //   result:  the start with the smallest kept sweep among the stable ones (lowest index
 //            on ties); its K gets lti::SparseHinfNorm with `final_norm` options: certified by
 //            the dense Hamiltonian (which also decides stability) up to
@@ -89,17 +92,18 @@
 
 namespace ftc::benchmark {
 
-// How far phase 2 searches (header): at most outer_rounds rounds after the first, an Omega of
-// at most max_frequencies (each keeps one LU of jwI - A), and the epigraph step after each
-// BFGS run (epigraph.max_evaluations 0: off). A round costs about a second at 256-541 states
-// and about a minute at 4,489 (a sweep of about 80 LUs, a few hundred evaluations of a few
-// Lanczos runs each, more as Omega grows). The deep search (12 rounds, 24 frequencies, the
-// epigraph step) lowered the norm of eight of the nine medium HF2D plants (HF2D1_M316 and
-// HF2D1_M541 by 7-8 %) and raised one by 0.07 %, at 1.3-3.1 times the CPU time. On the 4,489-state
-// HF2D5 its first six rounds took 280 s for start 0 alone, against 493 s for both starts of
-// the whole shallow search: two starts of 13 rounds would not fit the large plants' budget of
-// 10 minutes on two cores. So plants above deep_max_states keep the shallow search
-// (docs/decisions.md).
+// How far phase 2 searches (header): at most outer_rounds rounds after the first (so
+// outer_rounds + 1 in all), an Omega of at most max_frequencies (each keeps one LU of
+// jwI - A), and the epigraph step after each BFGS run (epigraph.max_evaluations 0: off). A
+// round costs about a second at 256-541 states and about a minute at 4,489 (a sweep of about
+// 80 LUs, a few hundred evaluations of a few Lanczos runs each, more as Omega grows). On the
+// nine medium HF2D plants the deep search (13 rounds, 24 frequencies, the epigraph step)
+// lowered eight norms (HF2D1_M316 and HF2D1_M541 by 7-8 %) and raised one by 0.07 %, at
+// 1.3-3.1 times the CPU time; the rounds alone gave HF2D_IS3_M256 most of its gain, the step
+// HF2D1_M316 most of its (docs/decisions.md). On the 4,489-state HF2D5 its first six rounds
+// took 280 s for start 0 alone, against 493 s for both starts of the whole shallow search
+// (7 rounds): two starts of 13 rounds would not fit the large plants' budget of 10 minutes on
+// two cores. So plants above deep_max_states keep the shallow search.
 struct SparseSearchDepth {
   int outer_rounds = 6;
   int max_frequencies = 12;

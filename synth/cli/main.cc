@@ -83,7 +83,9 @@ int main(int argc, char** argv) {
       "Random starts besides K = 0 (default 4 on the dense path, 1 on the sparse one)");
   sof_cmd->add_option("--seed", sof.seed, "Seed of the random starts (default 1)");
   sof_cmd->add_option("--threads", sof.threads, "Threads (default: all cores)");
-  sof_cmd->add_option("--solver", sof.solver, "Inner solver: slsqp (default) or ipopt");
+  sof_cmd->add_option(
+      "--solver", sof.solver,
+      "Inner solver of the dense rounds and the sparse epigraph step: slsqp (default) or ipopt");
   sof_cmd->add_option("--reference", sof.reference_path,
                       "Reference results (e.g. bench/compleib/data/hifoo_reference.txt): print "
                       "a table of ours against them");

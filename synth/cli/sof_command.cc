@@ -168,6 +168,8 @@ SofOutcome RunSofCommand(const SofCommandOptions& o) {
   } else {
     throw io::InputError(kCommandLine, 0, "--solver", o.solver, "expected slsqp or ipopt");
   }
+  sparse_options.deep.epigraph.solver = options.inner.solver;  // the epigraph step's solver
+  sparse_options.shallow.epigraph.solver = options.inner.solver;
   if (!o.quiet) {
     options.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
     sparse_options.progress = options.progress;

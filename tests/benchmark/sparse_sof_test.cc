@@ -104,8 +104,9 @@ TEST(SparseSof, SameBytesTwiceAndForAnyThreadCount) {
 }
 
 TEST(SparseSof, PlantsAboveDeepMaxStatesGetTheShallowSearch) {
-  // The depth is chosen by the plant's size alone: a 30-state plant with deep_max_states = 29
-  // runs the shallow search, the same bytes as with the deep search set to the shallow one.
+  // The depth is chosen by the plant's size alone. A 30-state plant with deep_max_states = 29
+  // runs `shallow` (a); with deep_max_states = 30 it runs `deep` (b, where the two members are
+  // swapped, so b gives a's bytes only if it took `deep`); the default deep search (c) differs.
   const SparseLftPlant p = HeatPlant(30);
   SparseSofOptions a;
   a.random_starts = 0;
@@ -113,13 +114,19 @@ TEST(SparseSof, PlantsAboveDeepMaxStatesGetTheShallowSearch) {
   a.deep_max_states = 29;
   SparseSofOptions b = a;
   b.deep_max_states = 30;
-  b.deep = SparseSearchDepth();
+  b.deep = a.shallow;
+  b.shallow = a.deep;
+  SparseSofOptions c = a;
+  c.deep_max_states = 30;
   const SparseSofResult ra = SolveSparseSof(p, a);
   const SparseSofResult rb = SolveSparseSof(p, b);
+  const SparseSofResult rc = SolveSparseSof(p, c);
   ASSERT_TRUE(ra.stable);
+  ASSERT_TRUE(rc.stable);
   ASSERT_EQ(ra.K.size(), rb.K.size());
   EXPECT_EQ(std::memcmp(ra.K.data(), rb.K.data(), sizeof(double) * ra.K.size()), 0);
   EXPECT_EQ(ra.evaluations, rb.evaluations);
+  EXPECT_NE(ra.evaluations, rc.evaluations);
 }
 
 }  // namespace

@@ -245,7 +245,8 @@ TEST(InnerSolver, SolvesAnEpigraphProblemOfItsOwnAtTheKink) {
   const InnerResult r = SolveInner(problem, z0, -bound, bound, o);
   EXPECT_NEAR(r.z[0], 0.0, 1e-6);
   EXPECT_NEAR(r.z[1], 0.5, 1e-6);
-  EXPECT_NEAR(r.worst_soft, 1.25, 1e-8);
+  // Near the kink the max is 1.25 + 2 |x1| + (x2 - 1/2), so x within 1e-6 puts it within 3e-6.
+  EXPECT_NEAR(r.worst_soft, 1.25, 3e-6);
   EXPECT_LE(r.violation, 1e-9);
 }
 
