@@ -201,12 +201,13 @@ class NyquistCount {
 class Start {
  public:
   // Tracks the eigenvalues near sigma and near each of `shifts` (the open-loop scan's).
-  Start(const SparseLftPlant& plant, const SparseSofOptions& options, double sigma,
+  Start(const SparseLftPlant& plant, const SparseSofOptions& options,
+        const SparseSearchDepth& depth, double sigma,
         const std::vector<std::complex<double>>& shifts, double target, const NyquistCount& nyquist,
         int index, std::function<void(const std::string&)> progress)
       : plant_(plant),
         o_(options),
-        depth_(plant.nx() <= options.deep_max_states ? options.deep : options.shallow),
+        depth_(depth),
         b2_(plant.B2),
         c2_(plant.C2),
         sigma_(sigma),
@@ -341,25 +342,39 @@ class Start {
     ++evaluations_;
     ValueAt out{kInf, Eigen::VectorXd::Zero(x.size())};
     if (!Stable(x)) return out;
-    const Eigen::MatrixXd K = Unvec(x, nu_, ny_);
-    const Eigen::MatrixXd P = K * Eigen::MatrixXd(plant_.C2), Q = K * Eigen::MatrixXd(plant_.D21);
     double best = -kInf;
-    for (FrequencyPoint& p : points_) {
-      try {
-        p.fr->SetUpdate(P, Q);
-      } catch (const lti::EvaluatedAtPole&) {  // jw is a closed-loop pole
-        return out;
-      }
-      const lti::SingularTriple t =
-          p.fr->FactoredMaxSingularTriple(p.v.size() > 0 ? &p.v : nullptr);
-      p.v = t.v;
+    // Where some w_k is a closed-loop pole, the maximum over the frequencies before it.
+    SampleOmega(x, [&](const FrequencyPoint& p, const lti::SingularTriple& t) {
       if (t.sigma > best) {
         best = t.sigma;
         out.value = t.sigma;
         out.gradient = Vec(plant_.SigmaGradient(*p.fr, t.u, t.v));
       }
-    }
+      return true;
+    });
     return out;
+  }
+
+  // sigma_max(T_zw(K, j w_k)) with its singular vectors at every w_k of Omega in turn,
+  // K = Unvec(x): the rank-nu update of K on the kept LU, Lanczos warm-started from (and then
+  // keeping) the frequency's last right singular vector; visit(point, triple) returns false to
+  // stop. False where some w_k is a closed-loop pole (the frequencies after it not sampled).
+  template <class Visit>
+  bool SampleOmega(const Eigen::VectorXd& x, Visit visit) {
+    const Eigen::MatrixXd K = Unvec(x, nu_, ny_);
+    const Eigen::MatrixXd P = K * Eigen::MatrixXd(plant_.C2), Q = K * Eigen::MatrixXd(plant_.D21);
+    for (FrequencyPoint& p : points_) {
+      try {
+        p.fr->SetUpdate(P, Q);
+      } catch (const lti::EvaluatedAtPole&) {  // jw is a closed-loop pole
+        return false;
+      }
+      const lti::SingularTriple t =
+          p.fr->FactoredMaxSingularTriple(p.v.size() > 0 ? &p.v : nullptr);
+      p.v = t.v;
+      if (!visit(static_cast<const FrequencyPoint&>(p), t)) break;
+    }
+    return true;
   }
 
   // Phase 2's epigraph rows at z = [x; t] (header): sigma_max(T_zw(K, j w_k)) / scale - t for
@@ -385,29 +400,22 @@ class Start {
     e.max_abscissa = std::isfinite(a.value) ? a.value : 1.0;
     bool ok = Stable(x);
     if (ok) {
-      const Eigen::MatrixXd K = Unvec(x, nu_, ny_);
-      const Eigen::MatrixXd P = K * Eigen::MatrixXd(plant_.C2), Q = K * Eigen::MatrixXd(plant_.D21);
       e.worst_soft = -kInf;
-      for (int k = 0; k < m && ok; ++k) {
-        FrequencyPoint& p = points_[static_cast<std::size_t>(k)];
-        try {
-          p.fr->SetUpdate(P, Q);
-        } catch (const lti::EvaluatedAtPole&) {
-          ok = false;
-          break;
-        }
-        const lti::SingularTriple tr =
-            p.fr->FactoredMaxSingularTriple(p.v.size() > 0 ? &p.v : nullptr);
-        p.v = tr.v;
+      int k = 0;
+      bool capped = false;
+      ok = SampleOmega(x, [&](const FrequencyPoint& p, const lti::SingularTriple& tr) {
         if (!(tr.sigma / scale < tuner::kValueCap)) {  // NaN, or at the cap
-          ok = false;
-          break;
+          capped = true;
+          return false;
         }
         e.c[k] = tr.sigma / scale - t;
         e.jacobian.row(k).head(n) =
             Vec(plant_.SigmaGradient(*p.fr, tr.u, tr.v)).transpose() / scale;
         e.worst_soft = std::max(e.worst_soft, tr.sigma / scale);
-      }
+        ++k;
+        return true;
+      });
+      ok = ok && !capped;
     }
     if (!ok) {
       e.c.head(m).setConstant(tuner::kValueCap - t);
@@ -658,7 +666,7 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
   };
   std::vector<Outcome> outcomes(starts.size());
   parallel::ParallelFor(static_cast<int>(starts.size()), options.threads, [&](int s) {
-    Start st(plant, options, out.shift, open_shifts, target, nyquist, s, progress);
+    Start st(plant, options, depth, out.shift, open_shifts, target, nyquist, s, progress);
     st.Run(starts[static_cast<std::size_t>(s)]);
     Outcome& o = outcomes[static_cast<std::size_t>(s)];
     o.x = st.x();
