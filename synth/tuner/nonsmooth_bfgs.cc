@@ -6,7 +6,8 @@
 namespace ftc::tuner {
 
 BfgsResult Bfgs(const Objective& fun, Eigen::VectorXd x, double target, int max_iterations,
-                double rel_tol, int stall, double first_step, int max_restarts, BfgsWindow window) {
+                double rel_tol, int stall, double first_step, int max_restarts, BfgsWindow window,
+                const std::function<bool()>& stop) {
   const int n = static_cast<int>(x.size());
   ValueAt f = fun(x);
   BfgsResult out{x, f.value, 1};
@@ -17,6 +18,10 @@ BfgsResult Bfgs(const Objective& fun, Eigen::VectorXd x, double target, int max_
   std::vector<double> history;  // f_0, f_1, ... for the progress window
   if (window.window > 0) history.push_back(f.value);
   for (int it = 0; it < max_iterations && f.value > target; ++it) {
+    if (stop && stop()) {
+      out.reason = "stopped";
+      break;
+    }
     out.iterations = it + 1;
     if (!std::isfinite(f.value) || !f.gradient.allFinite() || f.gradient.norm() == 0.0) {
       out.reason = "no gradient";

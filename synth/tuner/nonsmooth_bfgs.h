@@ -20,8 +20,9 @@
 // `window` iterations together lowered f by at most window_progress (relative; f > 0): steps
 // that each gain a little more than rel_tol but add up to nothing (the same rule as SLSQP's
 // stall_window, inner_solver.h).
-// Also stops at f <= target, when no trial step decreases f, or after max_iterations; returns
-// the best point seen.
+// Also stops at f <= target, when no trial step decreases f, after max_iterations, or when
+// `stop` (if set) returns true before an iteration (reason "stopped": a caller's time limit);
+// returns the best point seen.
 #include <Eigen/Dense>
 
 #include <functional>
@@ -53,6 +54,6 @@ struct BfgsWindow {
 BfgsResult Bfgs(const Objective& fun, Eigen::VectorXd x, double target, int max_iterations,
                 double rel_tol = 0.0, int stall = 0,
                 double first_step = std::numeric_limits<double>::infinity(), int max_restarts = 0,
-                BfgsWindow window = {});
+                BfgsWindow window = {}, const std::function<bool()>& stop = {});
 
 }  // namespace ftc::tuner

@@ -1,4 +1,5 @@
-// BFGS for nonsmooth functions (synth/tuner/nonsmooth_bfgs.h): the progress-window stop.
+// BFGS for nonsmooth functions (synth/tuner/nonsmooth_bfgs.h): the progress-window stop and
+// the caller's stop predicate.
 #include "synth/tuner/nonsmooth_bfgs.h"
 
 #include <gtest/gtest.h>
@@ -51,6 +52,31 @@ TEST(NonsmoothBfgs, WindowStopsAtTheFirstIterationWithoutProgress) {
   EXPECT_LE(ValueAfter(k - 1), (1.0 - kProgress) * ValueAfter(k - 1 - kWindow));
   // It stopped near the infimum 1: the last window gained at most 0.1 %.
   EXPECT_LT(r.value, 1.0 + 0.05);
+}
+
+// A stop predicate that turns true after k calls stops the run before iteration k + 1: the same
+// iterate, bit for bit, as the run of k iterations, with the reason "stopped".
+TEST(NonsmoothBfgs, StopPredicateEndsTheRunBeforeTheNextIteration) {
+  constexpr int kIterations = 7;
+  int calls = 0;
+  const BfgsResult r =
+      Bfgs(Creeping, kStart, 0.0, kMaxIterations, 0.0, 0, std::numeric_limits<double>::infinity(),
+           0, BfgsWindow{}, [&] { return ++calls > kIterations; });
+  EXPECT_STREQ(r.reason, "stopped");
+  EXPECT_EQ(r.iterations, kIterations);
+  EXPECT_EQ(calls, kIterations + 1);
+  const BfgsResult k = Bfgs(Creeping, kStart, 0.0, kIterations);
+  EXPECT_EQ(r.evaluations, k.evaluations);
+  ASSERT_EQ(r.x.size(), 2);
+  EXPECT_EQ(std::memcmp(r.x.data(), k.x.data(), sizeof(double) * 2), 0);  // bitwise
+  // Stopped at once: the start point, one evaluation.
+  const BfgsResult none =
+      Bfgs(Creeping, kStart, 0.0, kMaxIterations, 0.0, 0, std::numeric_limits<double>::infinity(),
+           0, BfgsWindow{}, [] { return true; });
+  EXPECT_STREQ(none.reason, "stopped");
+  EXPECT_EQ(none.iterations, 0);
+  EXPECT_EQ(none.evaluations, 1);
+  EXPECT_EQ(none.value, Creeping(kStart).value);
 }
 
 }  // namespace
