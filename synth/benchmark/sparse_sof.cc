@@ -204,7 +204,8 @@ class Start {
   Start(const SparseLftPlant& plant, const SparseSofOptions& options,
         const SparseSearchDepth& depth, double sigma,
         const std::vector<std::complex<double>>& shifts, double target, const NyquistCount& nyquist,
-        int index, std::function<void(const std::string&)> progress)
+        int index, std::chrono::steady_clock::time_point deadline,
+        std::function<void(const std::string&)> progress)
       : plant_(plant),
         o_(options),
         depth_(depth),
@@ -214,6 +215,7 @@ class Start {
         nyquist_(nyquist),
         target_(target),
         index_(index),
+        deadline_(deadline),
         progress_(std::move(progress)),
         nu_(plant.nu()),
         ny_(plant.ny()) {
@@ -516,14 +518,24 @@ class Start {
     value_ = s.norm;  // the best sweep so far, at x_
     AddPeaks(s);
     Eigen::VectorXd from = x_;
+    const auto time_up = [&] { return std::chrono::steady_clock::now() >= deadline_; };
     for (int round = 0; round <= depth_.outer_rounds; ++round) {
+      if (time_up()) {
+        TimeLimitReached(fmt::format("before round {}", round));
+        break;
+      }
       const auto tr = std::chrono::steady_clock::now();
       const double before = Norm(from).value;
-      const BfgsResult b =
-          Bfgs([&](const Eigen::VectorXd& z) { return Norm(z); }, from, -kInf, o_.bfgs_iterations,
-               o_.bfgs_tolerance, o_.bfgs_stall, std::max(1.0, from.cwiseAbs().maxCoeff()), 1);
+      const BfgsResult b = Bfgs([&](const Eigen::VectorXd& z) { return Norm(z); }, from, -kInf,
+                                o_.bfgs_iterations, o_.bfgs_tolerance, o_.bfgs_stall,
+                                std::max(1.0, from.cwiseAbs().maxCoeff()), 1, {}, time_up);
       const double fb = std::min(before, b.value);
-      const StepResult step = EpigraphStep(b.value <= before ? b.x : from, fb);
+      // Past the time limit the round skips its epigraph step; its sweep still decides whether
+      // the point is kept.
+      const bool late = time_up();
+      const StepResult step =
+          late ? StepResult{b.value <= before ? b.x : from, fb, 0, "skipped: time limit"}
+               : EpigraphStep(b.value <= before ? b.x : from, fb);
       const Eigen::VectorXd& y = step.x;
       s = Sweep(y);
       const bool better = s.norm < value_;
@@ -540,6 +552,10 @@ class Start {
         x_ = y;
         value_ = s.norm;
       }
+      if (late) {
+        TimeLimitReached(fmt::format("in round {}", round));
+        break;
+      }
       // Omega agrees with the sweep at y: converged.
       if (!(s.norm > step.value * (1.0 + o_.sweep_gain))) break;
       if (AddPeaks(s) == 0) break;  // nothing new to add (or Omega full)
@@ -554,12 +570,21 @@ class Start {
   std::complex<double> abscissa_eigenvalue() const { return Rightmost(x_, false).value; }
   double value() const { return value_; }
   bool stable() const { return stable_; }
+  bool time_limit_reached() const { return time_limit_reached_; }
   int evaluations() const { return evaluations_; }
   long factorizations() const { return factorizations_ + nyquist_.factorizations(); }
 
  private:
   void Progress(const std::string& line) const {
     if (progress_) progress_(fmt::format("{} start {}: {}", plant_.name, index_, line));
+  }
+
+  void TimeLimitReached(const std::string& where) {
+    time_limit_reached_ = true;
+    Progress(
+        fmt::format("time limit of {:.6g} s reached {}: phase 2 stops, the kept K is the "
+                    "lowest sweep's",
+                    o_.time_limit_seconds, where));
   }
 
   void Track(std::complex<double> shift) {
@@ -576,6 +601,7 @@ class Start {
   NyquistCount nyquist_;
   double target_;
   int index_;
+  std::chrono::steady_clock::time_point deadline_;
   std::function<void(const std::string&)> progress_;
   int nu_, ny_;
   lti::SparseResponseOptions response_;
@@ -583,6 +609,7 @@ class Start {
   Eigen::VectorXd x_;
   double value_ = kInf;
   bool stable_ = false;
+  bool time_limit_reached_ = false;
   int evaluations_ = 0;
   long factorizations_ = 0;
 };
@@ -592,6 +619,14 @@ class Start {
 SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   if (options.random_starts < 0) throw std::invalid_argument("SolveSparseSof: random_starts < 0");
+  if (!(options.time_limit_seconds > 0.0)) {
+    throw std::invalid_argument("SolveSparseSof: time_limit_seconds must be > 0 (inf: no limit)");
+  }
+  // No limit past about 30 years (the time point would overflow).
+  const auto deadline = options.time_limit_seconds < 1e9
+                            ? t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                       std::chrono::duration<double>(options.time_limit_seconds))
+                            : std::chrono::steady_clock::time_point::max();
   const int nu = plant.nu(), ny = plant.ny(), n = nu * ny;
   SparseSofResult out;
   std::mutex progress_mutex;
@@ -661,18 +696,20 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
     std::complex<double> abscissa;
     double value = kInf;
     bool stable = false;
+    bool time_limit_reached = false;
     int evaluations = 0;
     long factorizations = 0;
   };
   std::vector<Outcome> outcomes(starts.size());
   parallel::ParallelFor(static_cast<int>(starts.size()), options.threads, [&](int s) {
-    Start st(plant, options, depth, out.shift, open_shifts, target, nyquist, s, progress);
+    Start st(plant, options, depth, out.shift, open_shifts, target, nyquist, s, deadline, progress);
     st.Run(starts[static_cast<std::size_t>(s)]);
     Outcome& o = outcomes[static_cast<std::size_t>(s)];
     o.x = st.x();
     o.abscissa = st.abscissa_eigenvalue();
     o.value = st.value();
     o.stable = st.stable();
+    o.time_limit_reached = st.time_limit_reached();
     o.evaluations = st.evaluations();
     o.factorizations = st.factorizations();
   });
@@ -680,6 +717,7 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
   for (std::size_t s = 0; s < outcomes.size(); ++s) {
     out.evaluations += outcomes[s].evaluations;
     out.factorizations += outcomes[s].factorizations;
+    out.time_limit_reached = out.time_limit_reached || outcomes[s].time_limit_reached;
     const Outcome& a = outcomes[s];
     const Outcome& b = outcomes[best];
     if ((a.stable && !b.stable) || (a.stable == b.stable && a.value < b.value)) best = s;

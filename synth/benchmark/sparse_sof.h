@@ -71,6 +71,13 @@
 //            sweep_gain, its peak and its refined local maxima above half of it join Omega
 //            (at most max_frequencies) and the next round starts from the kept K (an outer
 //            approximation of the sup over w, at most outer_rounds more rounds).
+//   time:    phase 2 of every start stops once time_limit_seconds of wall time have passed
+//            since the call: checked before each round and each BFGS iteration; a round
+//            stopped by it skips its epigraph step, and its sweep still decides whether its
+//            point is kept. The open loop, phase 1 and the first sweep of phase 2 always run
+//            (a stabilising K is the first goal), and so do the choice and the final norm
+//            below (at 4,489 states one sweep takes about 10 s). Below the limit the result
+//            does not depend on it (the bytes of K are the same for every limit not reached).
 //   result:  the start with the smallest kept sweep among the stable ones (lowest index
 //            on ties); its K gets lti::SparseHinfNorm with `final_norm` options: certified by
 //            the dense Hamiltonian (which also decides stability) up to
@@ -151,6 +158,10 @@ struct SparseSofOptions {
   // Lanczos tolerance of the objective's sigma_max (the value is then exact to about its
   // square; the singular vectors, and so the gradient, to about it).
   double lanczos_tolerance = 1e-8;
+  // Wall seconds from the call after which phase 2 stops (header, "time"; > 0, inf: no
+  // limit). The default keeps a run within 10 minutes: the largest HF2D plants (4,489 states)
+  // take 5 minutes on two quiet cores, 10 beside another job of two threads.
+  double time_limit_seconds = 480.0;
   // Progress lines, called from one thread at a time, never when null.
   std::function<void(const std::string&)> progress;
 
@@ -179,7 +190,8 @@ struct SparseSofResult {
   double shift = 0.0;                        // sigma
   double objective = 0.0;                    // the best start's max(f on Omega, last sweep)
   int best_start = 0;
-  int evaluations = 0;  // objective evaluations (phases 1 and 2) over all starts
+  bool time_limit_reached = false;  // time_limit_seconds stopped phase 2 of some start
+  int evaluations = 0;              // objective evaluations (phases 1 and 2) over all starts
   // Sparse LU factorisations of jwI - A over all starts (sweeps and argument principle
   // included; the LUs of A - s I for Arnoldi and the scans are not counted).
   long factorizations = 0;

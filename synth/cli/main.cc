@@ -92,6 +92,10 @@ int main(int argc, char** argv) {
   sof_cmd->add_option("--path", sof.path,
                       "auto (default: the sparse solver for plants in triplet form), dense or "
                       "sparse");
+  CLI::Option* sof_time_limit = sof_cmd->add_option(
+      "--time-limit", sof.time_limit,
+      "Sparse path: wall seconds per plant after which the search stops and keeps its best "
+      "stable K (default 480; 0: no limit)");
   bool sof_quiet = false, sof_progress = false;
   sof_cmd->add_flag("--quiet", sof_quiet, "No progress lines on stderr");
   sof_cmd->add_flag("--progress", sof_progress,
@@ -117,6 +121,7 @@ int main(int argc, char** argv) {
     }
     if (sof_cmd->parsed()) {
       sof.quiet = sof_quiet;
+      sof.time_limit_given = sof_time_limit->count() > 0;
       const ftc::cli::SofOutcome r = ftc::cli::RunSofCommand(sof);
       std::fputs(r.text.c_str(), stdout);
       return kExitSuccess;

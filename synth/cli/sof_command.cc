@@ -79,6 +79,7 @@ io::Json SparseItem(const benchmark::SparseLftPlant& plant, const benchmark::Spa
   item["best_start"] = r.best_start;
   item["evaluations"] = r.evaluations;
   item["factorizations"] = r.factorizations;
+  item["time_limit_reached"] = r.time_limit_reached;
   item["seconds"] = r.seconds;
   item["K"] = MatrixJson(r.K);
   return item;
@@ -146,6 +147,17 @@ SofOutcome RunSofCommand(const SofCommandOptions& o) {
   if (o.path == "sparse" && o.order != 0) {
     throw io::InputError(kCommandLine, 0, "--order", std::to_string(o.order),
                          "the sparse path tunes static output feedback only (order 0)");
+  }
+  if (!(o.time_limit >= 0.0) || std::isinf(o.time_limit)) {
+    throw io::InputError(kCommandLine, 0, "--time-limit", io::FormatDouble(o.time_limit),
+                         "expected seconds > 0, or 0 for no limit");
+  }
+  if (o.time_limit_given && o.path == "dense") {
+    throw io::InputError(kCommandLine, 0, "--time-limit", io::FormatDouble(o.time_limit),
+                         "the time limit is the sparse path's (--path dense has none)");
+  }
+  if (o.time_limit_given) {
+    sparse_options.time_limit_seconds = o.time_limit > 0.0 ? o.time_limit : kInf;
   }
   options.order = o.order;
   if (o.random_starts >= 0) {
@@ -234,13 +246,14 @@ SofOutcome RunSofCommand(const SofCommandOptions& o) {
             table.Row(any.name, any.sparse_plant.nx(), r.stable ? r.norm : kInf, r.seconds, ref);
       } else {
         text += fmt::format(
-            "{:<8} {:>3} {:>5} {:>14} {:>9.3f}  {}  (sparse path, {})\n", any.name,
+            "{:<8} {:>3} {:>5} {:>14} {:>9.3f}  {}  (sparse path, {}{})\n", any.name,
             any.sparse_plant.nx(), 0,
             !r.stable ? std::string("inf (unstable)") : fmt::format("{:.8g}", r.norm), r.seconds,
             MatrixText(r.K),
             r.certified
                 ? "certified"
-                : fmt::format("sampled lower bound at w = {}", io::FormatDouble(r.peak_frequency)));
+                : fmt::format("sampled lower bound at w = {}", io::FormatDouble(r.peak_frequency)),
+            r.time_limit_reached ? "; time limit reached" : "");
       }
       continue;
     }

@@ -1,6 +1,7 @@
 #pragma once
 // `ftcsynth sof --plants FILE [--plant NAME] [--order K] [--json] [--starts N] [--seed S]
-// [--threads T] [--solver slsqp|ipopt] [--path P] [--reference FILE] [--quiet]`:
+// [--threads T] [--solver slsqp|ipopt] [--path P] [--time-limit S] [--reference FILE]
+// [--quiet]`:
 // static-output-feedback (order 0) or
 // order-K H-infinity synthesis (synth/benchmark/sof.h) on every plant of a plants JSON file
 // (synth/benchmark/lft_plant.h, the COMPleib export format), or on the one named.
@@ -18,7 +19,10 @@
 // (dense Hamiltonian certificate: norm within 2e-10 of the H-infinity norm, stability decided
 // by it) or, above its threshold, "norm_kind": "sampled lower bound" (a value of sigma_max
 // attained at peak_frequency; stability then by the argument principle, sparse_sof.h),
-// "open_loop_unstable", "closed_loop_unstable" (that count), "abscissa" (Arnoldi).
+// "open_loop_unstable", "closed_loop_unstable" (that count), "abscissa" (Arnoldi) and
+// "time_limit_reached". --time-limit S: the sparse path's phase 2 stops after S wall seconds per
+// plant (SparseSofOptions::time_limit_seconds, default 480; 0: no limit); an error with
+// --path dense, which has no limit.
 
 #include <cstdint>
 #include <string>
@@ -36,6 +40,9 @@ struct SofCommandOptions {
   int threads = 0;
   std::string solver = "slsqp";
   std::string path = "auto";  // auto, dense or sparse
+  // --time-limit: seconds (> 0), 0 for no limit; used only when time_limit_given.
+  double time_limit = 0.0;
+  bool time_limit_given = false;
   // A file of reference results (synth/benchmark/reference_results.h, e.g. HIFOO's): the text
   // output becomes a Markdown table beside them (norms, ratio, seconds, totals), the JSON items
   // get "reference_norm" and "reference_seconds". Empty: none.

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <complex>
 #include <cstring>
+#include <limits>
+#include <stdexcept>
 
 #include "synth/benchmark/heat_plant.h"
 #include "synth/benchmark/sof.h"
@@ -127,6 +129,47 @@ TEST(SparseSof, PlantsAboveDeepMaxStatesGetTheShallowSearch) {
   EXPECT_EQ(std::memcmp(ra.K.data(), rb.K.data(), sizeof(double) * ra.K.size()), 0);
   EXPECT_EQ(ra.evaluations, rb.evaluations);
   EXPECT_NE(ra.evaluations, rc.evaluations);
+}
+
+TEST(SparseSof, TimeLimitStopsPhaseTwoAndKeepsTheStabilisingGain) {
+  // A limit already past when phase 2 starts (1 ns): every start keeps its phase-1 gain and
+  // its first sweep, the result is still stable (dense eigenvalues) with a certified norm, and
+  // no lower than the norm the rounds reach without the limit. A limit not reached (1e6 s, and
+  // inf) gives the bytes of the default run.
+  const SparseLftPlant p = HeatPlant(30);
+  SparseSofOptions base;
+  base.random_starts = 1;
+  base.threads = 1;
+  base.deep.outer_rounds = 2;  // three rounds: 11.08 -> 5.03 on this plant
+  SparseSofOptions tight = base;
+  tight.time_limit_seconds = 1e-9;
+  const SparseSofResult t = SolveSparseSof(p, tight);
+  EXPECT_TRUE(t.time_limit_reached);
+  ASSERT_TRUE(t.stable);
+  EXPECT_LT(DenseAbscissa(p, t.K), 0.0);
+  EXPECT_TRUE(t.certified);
+  const lti::HinfNormResult h = lti::HinfNorm(p.ToDense().CloseLoop(t.K));
+  EXPECT_NEAR(t.norm, h.norm, 1e-6 * h.norm);
+
+  const SparseSofResult d = SolveSparseSof(p, base);
+  EXPECT_FALSE(d.time_limit_reached);
+  ASSERT_TRUE(d.stable);
+  EXPECT_LT(d.norm, t.norm);
+  EXPECT_GT(d.evaluations, t.evaluations);  // the rounds ran
+  for (double limit : {1e6, std::numeric_limits<double>::infinity()}) {
+    SparseSofOptions loose = base;
+    loose.time_limit_seconds = limit;
+    const SparseSofResult l = SolveSparseSof(p, loose);
+    EXPECT_FALSE(l.time_limit_reached) << limit;
+    ASSERT_EQ(l.K.size(), d.K.size());
+    EXPECT_EQ(std::memcmp(l.K.data(), d.K.data(), sizeof(double) * d.K.size()), 0) << limit;
+    EXPECT_EQ(l.evaluations, d.evaluations) << limit;
+  }
+  SparseSofOptions bad = base;
+  for (double limit : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    bad.time_limit_seconds = limit;
+    EXPECT_THROW(SolveSparseSof(p, bad), std::invalid_argument) << limit;
+  }
 }
 
 }  // namespace

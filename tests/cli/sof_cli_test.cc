@@ -145,8 +145,41 @@ TEST(SofCli, TripletPlantTakesTheSparsePath) {
   EXPECT_EQ(item["closed_loop_unstable"].AsDouble(), 0.0);
   EXPECT_EQ(item["open_loop_unstable"].AsDouble(), 1.0);
   EXPECT_GT(item["norm"].AsDouble(), 0.0);
+  EXPECT_FALSE(item["time_limit_reached"].AsBool());
   const auto bad = ftc::testing::RunCommand(kExe + " sof --plants " + path + " --path nope");
   EXPECT_EQ(bad.status, 2);
+  std::remove(path.c_str());
+}
+
+// --time-limit: a limit already past when phase 2 starts still returns the stabilising gain of
+// phase 1, and says so in the JSON and in a progress line; a negative limit, and any limit on
+// the dense path, are errors naming the option and its value (exit 2).
+TEST(SofCli, TimeLimitStopsTheSparseSearchAndIsReported) {
+  const std::string path = ::testing::TempDir() + "/heat30_coo_limit.json";
+  {
+    std::ofstream f(path);
+    f << "[" << ftc::testing::HeatPlantJson(30) << "]\n";
+  }
+  const std::string run = kExe + " sof --plants " + path + " --starts 0 --json";
+  const auto r = ftc::testing::RunCommand(run + " --time-limit 1e-9");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("time limit of 1e-09 s reached before round 0"), std::string::npos) << r.err;
+  const ftc::io::Node item = ftc::io::Node::LoadString(r.out, "sof.json").At(0);
+  EXPECT_TRUE(item["time_limit_reached"].AsBool());
+  EXPECT_TRUE(item["stable"].AsBool());
+  EXPECT_TRUE(item["certified"].AsBool());
+  const auto none = ftc::testing::RunCommand(run + " --time-limit 0 --quiet");
+  ASSERT_EQ(none.status, 0) << none.err;
+  EXPECT_FALSE(
+      ftc::io::Node::LoadString(none.out, "sof.json").At(0)["time_limit_reached"].AsBool());
+  const auto negative = ftc::testing::RunCommand(run + " --time-limit -5");
+  EXPECT_EQ(negative.status, 2);
+  EXPECT_NE(negative.err.find("--time-limit"), std::string::npos) << negative.err;
+  EXPECT_NE(negative.err.find("-5"), std::string::npos) << negative.err;
+  const auto dense = ftc::testing::RunCommand(run + " --path dense --time-limit 60");
+  EXPECT_EQ(dense.status, 2);
+  EXPECT_NE(dense.err.find("--path dense has none"), std::string::npos) << dense.err;
+  EXPECT_TRUE(dense.out.empty());
   std::remove(path.c_str());
 }
 
