@@ -345,8 +345,7 @@ class Start {
     ValueAt out{kInf, Eigen::VectorXd::Zero(x.size())};
     if (!Stable(x)) return out;
     double best = -kInf;
-    // Where some w_k is a closed-loop pole, the maximum over the frequencies before it.
-    SampleOmega(x, [&](const FrequencyPoint& p, const lti::SingularTriple& t) {
+    const bool sampled = SampleOmega(x, [&](const FrequencyPoint& p, const lti::SingularTriple& t) {
       if (t.sigma > best) {
         best = t.sigma;
         out.value = t.sigma;
@@ -354,6 +353,9 @@ class Start {
       }
       return true;
     });
+    // Some w_k is a closed-loop pole: sigma_max is unbounded there (the argument principle
+    // missed an eigenvalue on the axis), so f is +inf, as at an unstable point.
+    if (!sampled) return ValueAt{kInf, Eigen::VectorXd::Zero(x.size())};
     return out;
   }
 

@@ -50,11 +50,11 @@
 //            stabilise_retries more such runs from K + s N(0, I), s = start_scale
 //            max(1, |K|_inf), a generator seeded with (seed, start).
 //   phase 2: nonsmooth BFGS on f(K) = max_{w in Omega} sigma_max(T_zw(K, jw)) (+inf unless
-//            K is stable, above), gradient d sigma / dK at the
-//            maximising frequency (SparseLftPlant::SigmaGradient, two solves), then (where
-//            the depth's epigraph.max_evaluations > 0: the deep search, SparseSearchDepth
-//            below) the epigraph step from its point: tuner::SolveInner with the depth's
-//            `epigraph` options (SLSQP) on
+//            K is stable, above, and where some w of Omega is a closed-loop pole), gradient
+//            d sigma / dK at the maximising frequency (SparseLftPlant::SigmaGradient, two
+//            solves), then (where the depth's epigraph.max_evaluations > 0: the deep search,
+//            SparseSearchDepth below) the epigraph step from its point: tuner::SolveInner
+//            with the depth's `epigraph` options (SLSQP) on
 //              minimise t  s.t.  sigma_max(T_zw(K, j w_k)) / f0 - t <= 0  (w_k in Omega),
 //                                alpha(K) + 1e-7 <= 0,
 //            f0 the value where the step starts, every peak of Omega a smooth row of its own.
