@@ -507,23 +507,17 @@ class Start {
     return static_cast<int>(points_.size() - had);
   }
 
-  // Phases 1 and 2 from x0.
-  void Run(const Eigen::VectorXd& x0) {
-    const auto t0 = std::chrono::steady_clock::now();
-    x_ = Stabilise(x0);
-    if (!Stable(x_)) {
-      Progress("not stabilised: no phase 2");
-      return;
-    }
-    AddFrequency(0.0);
-    lti::SparseHinfNormResult s = Sweep(x_);
-    value_ = s.norm;  // the best sweep so far, at x_
-    AddPeaks(s);
-    Eigen::VectorXd from = x_;
-    const auto time_up = [&] { return std::chrono::steady_clock::now() >= deadline_; };
+  // One pass of phase 2's rounds (header) from x with sweep value v: each round starts from
+  // the pass's lowest sweep so far; x_ and value_ keep the lowest of all passes.
+  template <class TimeUp>
+  void Rounds(const Eigen::VectorXd& x, double v, int pass, const TimeUp& time_up) {
+    Eigen::VectorXd from = x;
+    double pass_value = v;
+    const std::string name = pass == 0 ? "round" : fmt::format("pass {} round", pass + 1);
+    lti::SparseHinfNormResult s;
     for (int round = 0; round <= depth_.outer_rounds; ++round) {
       if (time_up()) {
-        TimeLimitReached(fmt::format("before round {}", round));
+        TimeLimitReached(fmt::format("before {} {}", name, round));
         break;
       }
       const auto tr = std::chrono::steady_clock::now();
@@ -540,28 +534,53 @@ class Start {
                : EpigraphStep(b.value <= before ? b.x : from, fb);
       const Eigen::VectorXd& y = step.x;
       s = Sweep(y);
-      const bool better = s.norm < value_;
+      const bool better = s.norm < pass_value;
       const std::string epigraph = depth_.epigraph.max_evaluations > 0
                                        ? fmt::format(", epigraph -> {:.8g} ({} evaluations, {})",
                                                      step.value, step.evaluations, step.status)
                                        : "";
       Progress(fmt::format(
-          "round {}: max over {} frequencies {:.8g} -> {:.8g} ({} evaluations, {} iterations, "
+          "{} {}: max over {} frequencies {:.8g} -> {:.8g} ({} evaluations, {} iterations, "
           "{}){}; sweep {:.8g} at w = {:.6g}{}; {:.1f} s",
-          round, points_.size(), before, fb, b.evaluations, b.iterations, b.reason, epigraph,
+          name, round, points_.size(), before, fb, b.evaluations, b.iterations, b.reason, epigraph,
           s.norm, s.peak_frequency, better ? "" : " (not kept)", Seconds(tr)));
       if (better) {
+        from = y;
+        pass_value = s.norm;
+      }
+      if (s.norm < value_) {
         x_ = y;
         value_ = s.norm;
       }
       if (late) {
-        TimeLimitReached(fmt::format("in round {}", round));
+        TimeLimitReached(fmt::format("in {} {}", name, round));
         break;
       }
       // Omega agrees with the sweep at y: converged.
       if (!(s.norm > step.value * (1.0 + o_.sweep_gain))) break;
       if (AddPeaks(s) == 0) break;  // nothing new to add (or Omega full)
-      from = x_;
+    }
+  }
+
+  // Phases 1 and 2 from x0.
+  void Run(const Eigen::VectorXd& x0) {
+    const auto t0 = std::chrono::steady_clock::now();
+    x_ = Stabilise(x0);
+    if (!Stable(x_)) {
+      Progress("not stabilised: no phase 2");
+      return;
+    }
+    AddFrequency(0.0);
+    lti::SparseHinfNormResult s = Sweep(x_);
+    value_ = s.norm;  // the best sweep so far, at x_
+    AddPeaks(s);
+    const auto time_up = [&] { return std::chrono::steady_clock::now() >= deadline_; };
+    // Each pass runs its rounds from the phase-1 gain: the second on the Omega that the first
+    // has grown (header, "passes").
+    const Eigen::VectorXd x1 = x_;
+    const double v1 = value_;
+    for (int pass = 0; pass < depth_.passes && !time_limit_reached_; ++pass) {
+      Rounds(x1, v1, pass, time_up);
     }
     stable_ = std::isfinite(value_) && Stable(x_);
     Progress(fmt::format("done: {:.8g}, {} frequencies, {} argument-principle samples, {:.1f} s",

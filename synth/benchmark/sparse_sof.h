@@ -71,6 +71,14 @@
 //            sweep_gain, its peak and its refined local maxima above half of it join Omega
 //            (at most max_frequencies) and the next round starts from the kept K (an outer
 //            approximation of the sup over w, at most outer_rounds more rounds).
+//   passes:  the deep search runs these rounds twice (SparseSearchDepth::passes), both times
+//            from the phase-1 gain, the second on the Omega that the first has grown; each
+//            round of a pass starts from that pass's lowest sweep, and the start keeps the
+//            lowest sweep of both. Why: from a small Omega (DC and one peak) the first rounds
+//            can lower Omega's maximum by raising the gains into the thousands, where the
+//            peak moves to high frequency; the rounds that follow start from there and stay
+//            (HF2D1_M541 from K = 0: 23852, with |K| at gain_bound). The second pass starts
+//            where the first did, with those peaks already in Omega.
 //   time:    phase 2 of every start stops once time_limit_seconds of wall time have passed
 //            since the call: checked before each round and each BFGS iteration; a round
 //            stopped by it skips its epigraph step, and its sweep still decides whether its
@@ -114,6 +122,7 @@ namespace ftc::benchmark {
 struct SparseSearchDepth {
   int outer_rounds = 6;
   int max_frequencies = 12;
+  int passes = 1;  // passes of the rounds from the phase-1 gain (header, phase 2)
   // SLSQP with the dense path's settings (sof.h) where on: x tolerance 1e-8, stopped when 50
   // evaluations lower the best value by at most 0.1 %.
   tuner::InnerOptions epigraph{tuner::Solver::kSlsqp, 0, 1e-8, 50, 1e-3};
@@ -123,6 +132,7 @@ struct SparseSearchDepth {
     d.outer_rounds = 12;
     d.max_frequencies = 24;
     d.epigraph.max_evaluations = 400;
+    d.passes = 2;
     return d;
   }
 };

@@ -131,6 +131,26 @@ TEST(SparseSof, PlantsAboveDeepMaxStatesGetTheShallowSearch) {
   EXPECT_NE(ra.evaluations, rc.evaluations);
 }
 
+TEST(SparseSof, SecondPassKeepsTheLowerSweepOfBoth) {
+  // The second pass (SparseSearchDepth::passes) reruns the rounds from the phase-1 gain on the
+  // grown Omega and keeps the lower sweep of the two passes: its objective is at most that of
+  // one pass, which it contains (its first pass is the same run, so it costs more evaluations).
+  const SparseLftPlant p = HeatPlant(30);
+  SparseSofOptions two;
+  two.random_starts = 0;
+  two.threads = 1;
+  ASSERT_EQ(two.deep.passes, 2);
+  SparseSofOptions one = two;
+  one.deep.passes = 1;
+  const SparseSofResult r1 = SolveSparseSof(p, one);
+  const SparseSofResult r2 = SolveSparseSof(p, two);
+  ASSERT_TRUE(r1.stable);
+  ASSERT_TRUE(r2.stable);
+  EXPECT_LE(r2.objective, r1.objective);
+  EXPECT_GT(r2.evaluations, r1.evaluations);
+  EXPECT_LT(DenseAbscissa(p, r2.K), 0.0);
+}
+
 TEST(SparseSof, TimeLimitStopsPhaseTwoAndKeepsTheStabilisingGain) {
   // A limit already past when phase 2 starts (1 ns): every start keeps its phase-1 gain and
   // its first sweep, the result is still stable (dense eigenvalues) with a certified norm, and
