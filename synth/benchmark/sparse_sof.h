@@ -115,7 +115,9 @@ namespace ftc::benchmark {
 // nine medium HF2D plants the deep search (13 rounds, 24 frequencies, the epigraph step)
 // lowered eight norms (HF2D1_M316 and HF2D1_M541 by 7-8 %) and raised one by 0.07 %, at
 // 1.3-3.1 times the CPU time; the rounds alone gave HF2D_IS3_M256 most of its gain, the step
-// HF2D1_M316 most of its (docs/decisions.md). On the 4,489-state HF2D5 its first six rounds
+// HF2D1_M316 most of its (docs/decisions.md). Its second pass (passes = 2, header) lowered
+// HF2D1_M541 by another 10.8 % (HF2D6_M289 from K = 0 by 21 %) at 1.3-3.2 times the CPU time
+// of one pass. On the 4,489-state HF2D5 its first six rounds
 // took 280 s for start 0 alone, against 493 s for both starts of the whole shallow search
 // (7 rounds): two starts of 13 rounds would not fit the large plants' budget of 10 minutes on
 // two cores. So plants above deep_max_states keep the shallow search.
