@@ -533,6 +533,10 @@ class Start {
           late ? StepResult{b.value <= before ? b.x : from, fb, 0, "skipped: time limit"}
                : EpigraphStep(b.value <= before ? b.x : from, fb);
       const Eigen::VectorXd& y = step.x;
+      if (late && y == from) {  // the round did not move: from's sweep is pass_value
+        TimeLimitReached(fmt::format("in {} {}", name, round));
+        break;
+      }
       s = Sweep(y);
       const bool better = s.norm < pass_value;
       const std::string epigraph = depth_.epigraph.max_evaluations > 0
@@ -543,7 +547,11 @@ class Start {
           "{} {}: max over {} frequencies {:.8g} -> {:.8g} ({} evaluations, {} iterations, "
           "{}){}; sweep {:.8g} at w = {:.6g}{}; {:.1f} s",
           name, round, points_.size(), before, fb, b.evaluations, b.iterations, b.reason, epigraph,
-          s.norm, s.peak_frequency, better ? "" : " (not kept)", Seconds(tr)));
+          s.norm, s.peak_frequency,
+          !better           ? " (not kept)"
+          : s.norm < value_ ? ""
+                            : " (kept in this pass; an earlier pass's is lower)",
+          Seconds(tr)));
       if (better) {
         from = y;
         pass_value = s.norm;

@@ -49,8 +49,8 @@
 //            max_tracked_shifts scans per run). While the result is not stable, up to
 //            stabilise_retries more such runs from K + s N(0, I), s = start_scale
 //            max(1, |K|_inf), a generator seeded with (seed, start).
-//   phase 2: nonsmooth BFGS on f(K) = max_{w in Omega} sigma_max(T_zw(K, jw)) (+inf unless
-//            K is stable, above, and where some w of Omega is a closed-loop pole), gradient
+//   phase 2: nonsmooth BFGS on f(K) = max_{w in Omega} sigma_max(T_zw(K, jw)) (+inf where
+//            K is not stable, above, or some w of Omega is a closed-loop pole), gradient
 //            d sigma / dK at the maximising frequency (SparseLftPlant::SigmaGradient, two
 //            solves), then (where the depth's epigraph.max_evaluations > 0: the deep search,
 //            SparseSearchDepth below) the epigraph step from its point: tuner::SolveInner
@@ -72,7 +72,8 @@
 //            (at most max_frequencies) and the next round starts from the kept K (an outer
 //            approximation of the sup over w, at most outer_rounds more rounds).
 //   passes:  the deep search runs these rounds twice (SparseSearchDepth::passes), both times
-//            from the phase-1 gain, the second on the Omega that the first has grown; each
+//            from the phase-1 gain, the second on the Omega that the first has grown (and
+//            ended after its first round when that Omega is full or agrees with its sweep); each
 //            round of a pass starts from that pass's lowest sweep, and the start keeps the
 //            lowest sweep of both. Why: from a small Omega (DC and one peak) the first rounds
 //            can lower Omega's maximum by raising the gains into the thousands, where the
@@ -82,7 +83,9 @@
 //   time:    phase 2 of every start stops once time_limit_seconds of wall time have passed
 //            since the call: checked before each round and each BFGS iteration; a round
 //            stopped by it skips its epigraph step, and its sweep still decides whether its
-//            point is kept. The open loop, phase 1 and the first sweep of phase 2 always run
+//            point is kept (not swept again where the round did not move). The limit is one
+//            budget per call: starts that wait for a thread get what is left of it. The open
+//            loop, phase 1 and the first sweep of phase 2 always run
 //            (a stabilising K is the first goal), and so do the choice and the final norm
 //            below (at 4,489 states one sweep takes about 10 s). Below the limit the result
 //            does not depend on it (the bytes of K are the same for every limit not reached).
@@ -92,7 +95,7 @@
 //            final_norm.certify_max_states states, above that a sampled value, a lower bound on
 //            sup_w sigma_max that is attained at peak_frequency.
 // Starts run on `threads` threads, each independent; the choice reads them in index order, so
-// the bytes of K do not depend on the thread count.
+// the bytes of K do not depend on the thread count (unless the time limit stops some start).
 
 #include <Eigen/Dense>
 #include <complex>

@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
   CLI::Option* sof_time_limit = sof_cmd->add_option(
       "--time-limit", sof.time_limit,
       "Sparse path: wall seconds per plant after which the search stops and keeps its best "
-      "stable K (default 480; 0: no limit)");
+      "stable K (default 480; 0: no limit; plants on the dense path have none)");
   bool sof_quiet = false, sof_progress = false;
   sof_cmd->add_flag("--quiet", sof_quiet, "No progress lines on stderr");
   sof_cmd->add_flag("--progress", sof_progress,

@@ -152,9 +152,10 @@ SofOutcome RunSofCommand(const SofCommandOptions& o) {
     throw io::InputError(kCommandLine, 0, "--time-limit", io::FormatDouble(o.time_limit),
                          "expected seconds > 0, or 0 for no limit");
   }
-  if (o.time_limit_given && o.path == "dense") {
+  if (o.time_limit_given && (o.path == "dense" || o.order != 0)) {
     throw io::InputError(kCommandLine, 0, "--time-limit", io::FormatDouble(o.time_limit),
-                         "the time limit is the sparse path's (--path dense has none)");
+                         "the time limit is the sparse path's (--path dense and --order > 0 "
+                         "have none)");
   }
   if (o.time_limit_given) {
     sparse_options.time_limit_seconds = o.time_limit > 0.0 ? o.time_limit : kInf;

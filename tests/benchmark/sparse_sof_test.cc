@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "synth/benchmark/heat_plant.h"
 #include "synth/benchmark/sof.h"
@@ -142,12 +143,19 @@ TEST(SparseSof, SecondPassKeepsTheLowerSweepOfBoth) {
   ASSERT_EQ(two.deep.passes, 2);
   SparseSofOptions one = two;
   one.deep.passes = 1;
+  std::string lines1, lines2;
+  one.progress = [&](const std::string& l) { lines1 += l + "\n"; };
+  two.progress = [&](const std::string& l) { lines2 += l + "\n"; };
   const SparseSofResult r1 = SolveSparseSof(p, one);
   const SparseSofResult r2 = SolveSparseSof(p, two);
   ASSERT_TRUE(r1.stable);
   ASSERT_TRUE(r2.stable);
   EXPECT_LE(r2.objective, r1.objective);
   EXPECT_GT(r2.evaluations, r1.evaluations);
+  EXPECT_EQ(lines1.find("pass 2 round 0:"), std::string::npos) << lines1;
+  EXPECT_NE(lines2.find("start 0: pass 2 round 0:"), std::string::npos) << lines2;
+  // The first pass is the one-pass run: its lines come first, the same up to the seconds.
+  EXPECT_EQ(lines2.substr(0, lines2.find("round 0:")), lines1.substr(0, lines1.find("round 0:")));
   EXPECT_LT(DenseAbscissa(p, r2.K), 0.0);
 }
 
@@ -163,8 +171,16 @@ TEST(SparseSof, TimeLimitStopsPhaseTwoAndKeepsTheStabilisingGain) {
   base.deep.outer_rounds = 2;  // three rounds: 11.08 -> 5.03 on this plant
   SparseSofOptions tight = base;
   tight.time_limit_seconds = 1e-9;
+  std::string lines;
+  tight.progress = [&](const std::string& l) { lines += l + "\n"; };
   const SparseSofResult t = SolveSparseSof(p, tight);
   EXPECT_TRUE(t.time_limit_reached);
+  // Both starts stop before their first round, and no round runs.
+  for (const char* start : {"start 0: time limit of 1e-09 s reached before round 0",
+                            "start 1: time limit of 1e-09 s reached before round 0"}) {
+    EXPECT_NE(lines.find(start), std::string::npos) << lines;
+  }
+  EXPECT_EQ(lines.find(": round "), std::string::npos) << lines;
   ASSERT_TRUE(t.stable);
   EXPECT_LT(DenseAbscissa(p, t.K), 0.0);
   EXPECT_TRUE(t.certified);

@@ -178,8 +178,12 @@ TEST(SofCli, TimeLimitStopsTheSparseSearchAndIsReported) {
   EXPECT_NE(negative.err.find("-5"), std::string::npos) << negative.err;
   const auto dense = ftc::testing::RunCommand(run + " --path dense --time-limit 60");
   EXPECT_EQ(dense.status, 2);
-  EXPECT_NE(dense.err.find("--path dense has none"), std::string::npos) << dense.err;
+  EXPECT_NE(dense.err.find("--path dense and --order > 0 have none"), std::string::npos)
+      << dense.err;
   EXPECT_TRUE(dense.out.empty());
+  const auto order = ftc::testing::RunCommand(run + " --order 1 --time-limit 60");
+  EXPECT_EQ(order.status, 2);
+  EXPECT_NE(order.err.find("--time-limit"), std::string::npos) << order.err;
   std::remove(path.c_str());
 }
 
