@@ -8,6 +8,7 @@
 #include <complex>
 #include <cstring>
 #include <limits>
+#include <regex>
 #include <stdexcept>
 #include <string>
 
@@ -154,8 +155,16 @@ TEST(SparseSof, SecondPassKeepsTheLowerSweepOfBoth) {
   EXPECT_GT(r2.evaluations, r1.evaluations);
   EXPECT_EQ(lines1.find("pass 2 round 0:"), std::string::npos) << lines1;
   EXPECT_NE(lines2.find("start 0: pass 2 round 0:"), std::string::npos) << lines2;
-  // The first pass is the one-pass run: its lines come first, the same up to the seconds.
-  EXPECT_EQ(lines2.substr(0, lines2.find("round 0:")), lines1.substr(0, lines1.find("round 0:")));
+  // The first pass is the one-pass run: its lines (up to "done" there, up to the second pass
+  // here) are the same but for the wall seconds that each line ends with.
+  const auto without_seconds = [](const std::string& text) {
+    return std::regex_replace(text, std::regex("[,;] [0-9]+\\.[0-9] s"), "");
+  };
+  const std::size_t end1 = lines1.find("start 0: done");
+  const std::size_t end2 = lines2.find("start 0: pass 2 round 0:");
+  ASSERT_NE(end1, std::string::npos) << lines1;
+  ASSERT_NE(end2, std::string::npos) << lines2;
+  EXPECT_EQ(without_seconds(lines2.substr(0, end2)), without_seconds(lines1.substr(0, end1)));
   EXPECT_LT(DenseAbscissa(p, r2.K), 0.0);
 }
 
