@@ -177,7 +177,8 @@ TEST(SparseSof, TimeLimitStopsPhaseTwoAndKeepsTheStabilisingGain) {
   SparseSofOptions base;
   base.random_starts = 1;
   base.threads = 1;
-  base.deep.outer_rounds = 2;  // three rounds: 11.08 -> 5.03 on this plant
+  base.deep.outer_rounds = 2;  // three rounds in one pass: 11.08 -> 5.03 on this plant
+  base.deep.passes = 1;
   SparseSofOptions tight = base;
   tight.time_limit_seconds = 1e-9;
   std::string lines;
