@@ -509,14 +509,13 @@ class Start {
 
   // One pass of phase 2's rounds (header) from x with sweep value v: each round starts from
   // the pass's lowest sweep so far; x_ and value_ keep the lowest of all passes.
-  template <class TimeUp>
-  void Rounds(const Eigen::VectorXd& x, double v, int pass, const TimeUp& time_up) {
+  void Rounds(const Eigen::VectorXd& x, double v, int pass) {
     Eigen::VectorXd from = x;
     double pass_value = v;
     const std::string name = pass == 0 ? "round" : fmt::format("pass {} round", pass + 1);
-    lti::SparseHinfNormResult s;
+    const auto time_up = [this] { return TimeUp(); };
     for (int round = 0; round <= depth_.outer_rounds; ++round) {
-      if (time_up()) {
+      if (TimeUp()) {
         TimeLimitReached(fmt::format("before {} {}", name, round));
         break;
       }
@@ -528,16 +527,16 @@ class Start {
       const double fb = std::min(before, b.value);
       // Past the time limit the round skips its epigraph step; its sweep still decides whether
       // the point is kept.
-      const bool late = time_up();
-      const StepResult step =
-          late ? StepResult{b.value <= before ? b.x : from, fb, 0, "skipped: time limit"}
-               : EpigraphStep(b.value <= before ? b.x : from, fb);
+      const bool late = TimeUp();
+      const Eigen::VectorXd& bfgs_point = b.value <= before ? b.x : from;
+      const StepResult step = late ? StepResult{bfgs_point, fb, 0, "skipped: time limit"}
+                                   : EpigraphStep(bfgs_point, fb);
       const Eigen::VectorXd& y = step.x;
       if (late && y == from) {  // the round did not move: from's sweep is pass_value
         TimeLimitReached(fmt::format("in {} {}", name, round));
         break;
       }
-      s = Sweep(y);
+      const lti::SparseHinfNormResult s = Sweep(y);
       const bool better = s.norm < pass_value;
       const std::string epigraph = depth_.epigraph.max_evaluations > 0
                                        ? fmt::format(", epigraph -> {:.8g} ({} evaluations, {})",
@@ -582,13 +581,12 @@ class Start {
     lti::SparseHinfNormResult s = Sweep(x_);
     value_ = s.norm;  // the best sweep so far, at x_
     AddPeaks(s);
-    const auto time_up = [&] { return std::chrono::steady_clock::now() >= deadline_; };
     // Each pass runs its rounds from the phase-1 gain: the second on the Omega that the first
     // has grown (header, "passes").
     const Eigen::VectorXd x1 = x_;
     const double v1 = value_;
     for (int pass = 0; pass < depth_.passes && !time_limit_reached_; ++pass) {
-      Rounds(x1, v1, pass, time_up);
+      Rounds(x1, v1, pass);
     }
     stable_ = std::isfinite(value_) && Stable(x_);
     Progress(fmt::format("done: {:.8g}, {} frequencies, {} argument-principle samples, {:.1f} s",
@@ -607,6 +605,8 @@ class Start {
   void Progress(const std::string& line) const {
     if (progress_) progress_(fmt::format("{} start {}: {}", plant_.name, index_, line));
   }
+
+  bool TimeUp() const { return std::chrono::steady_clock::now() >= deadline_; }
 
   void TimeLimitReached(const std::string& where) {
     time_limit_reached_ = true;
@@ -651,7 +651,8 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
   if (!(options.time_limit_seconds > 0.0)) {
     throw std::invalid_argument("SolveSparseSof: time_limit_seconds must be > 0 (inf: no limit)");
   }
-  // No limit past about 30 years (the time point would overflow).
+  // A limit of 1e9 s (31 years) or more is none: t0 + limit could overflow the clock's
+  // nanoseconds (about 292 years) for limits far above it.
   const auto deadline = options.time_limit_seconds < 1e9
                             ? t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                        std::chrono::duration<double>(options.time_limit_seconds))
