@@ -6,7 +6,8 @@ ftc_add_library(goals
   goal_plant.cc
   weighted_gain_goal.cc
   pole_goal.cc
+  evaluation_memo.cc
   requirement.cc
   goal.cc
 )
-target_link_libraries(ftc_goals PUBLIC ftc::lti Eigen3::Eigen)
+target_link_libraries(ftc_goals PUBLIC ftc::lti Eigen3::Eigen PRIVATE fmt::fmt)

@@ -1,9 +1,10 @@
 #include "synth/goals/goal.h"
 
-#include "synth/lti/minimal_realization.h"
-
 #include <cmath>
 #include <stdexcept>
+
+#include "synth/goals/evaluation_memo.h"
+#include "synth/lti/minimal_realization.h"
 
 namespace ftc::goals {
 namespace {
@@ -101,33 +102,60 @@ Goal::Goal(const Requirement& requirement, const GoalPlant& plant, const std::ve
   gain_.emplace(plant_, std::move(spec), grid);
 }
 
-GoalValue Goal::OnGrid(const Eigen::MatrixXd& K) const {
-  if (IsPoleGoal()) {
-    const PoleGoalValue p = EvaluatePoleGoal(plant_, requirement_.poles, K, true);
-    return GoalValue{p.value, std::nan(""), p.dK};
+std::string Goal::MemoContext() const {
+  std::string c = requirement_.id;
+  c.push_back('\0');
+  if (gain_) {
+    const std::vector<double>& grid = gain_->grid();
+    const std::int64_t points = gain_->NumGridPoints();  // counts w = +infinity when kept
+    c.append(reinterpret_cast<const char*>(&points), sizeof(points));
+    if (!grid.empty()) {
+      c.append(reinterpret_cast<const char*>(grid.data()), sizeof(double) * grid.size());
+    }
   }
-  return gain_->OnGrid(K);
+  return c;
+}
+
+std::vector<GoalValue> Goal::Memoised(char kind, const Eigen::MatrixXd& K,
+                                      const std::function<std::vector<GoalValue>()>& f) const {
+  if (!plant_.memo) return f();
+  return plant_.memo->Lookup(MemoKey(kind, MemoContext(), K), f);
+}
+
+GoalValue Goal::OnGrid(const Eigen::MatrixXd& K) const {
+  return Memoised('g', K, [&]() -> std::vector<GoalValue> {
+    if (IsPoleGoal()) {
+      const PoleGoalValue p = EvaluatePoleGoal(plant_, requirement_.poles, K, true);
+      return {GoalValue{p.value, std::nan(""), p.dK}};
+    }
+    return {gain_->OnGrid(K)};
+  })[0];
 }
 
 std::vector<GoalValue> Goal::OnGridPoints(const Eigen::MatrixXd& K, bool with_gradient) const {
-  if (IsPoleGoal()) {
-    const PoleGoalValue p = EvaluatePoleGoal(plant_, requirement_.poles, K, with_gradient);
-    return {GoalValue{p.value, std::nan(""), p.dK}};
-  }
-  return gain_->OnGridPoints(K, with_gradient);
+  return Memoised(with_gradient ? 'P' : 'p', K, [&]() -> std::vector<GoalValue> {
+    if (IsPoleGoal()) {
+      const PoleGoalValue p = EvaluatePoleGoal(plant_, requirement_.poles, K, with_gradient);
+      return {GoalValue{p.value, std::nan(""), p.dK}};
+    }
+    return gain_->OnGridPoints(K, with_gradient);
+  });
 }
 
 GoalValue Goal::CertifiedWithGradient(const Eigen::MatrixXd& K) const {
   if (IsPoleGoal()) return OnGrid(K);
-  return gain_->CertifiedWithGradient(K);
+  return Memoised('C', K,
+                  [&]() -> std::vector<GoalValue> { return {gain_->CertifiedWithGradient(K)}; })[0];
 }
 
 GoalValue Goal::Certified(const Eigen::MatrixXd& K) const {
-  if (IsPoleGoal()) {
-    const PoleGoalValue p = EvaluatePoleGoal(plant_, requirement_.poles, K, false);
-    return GoalValue{p.value, std::nan(""), {}};
-  }
-  return gain_->Certified(K);
+  return Memoised('c', K, [&]() -> std::vector<GoalValue> {
+    if (IsPoleGoal()) {
+      const PoleGoalValue p = EvaluatePoleGoal(plant_, requirement_.poles, K, false);
+      return {GoalValue{p.value, std::nan(""), {}}};
+    }
+    return {gain_->Certified(K)};
+  })[0];
 }
 
 void Goal::AddFrequency(double w) {

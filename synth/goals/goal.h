@@ -14,6 +14,7 @@
 // Every frequency-domain goal carries the implicit stability constraint of systune: its
 // certified value is +infinity when the closed loop is not asymptotically stable.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,8 +59,17 @@ class Goal {
   GoalValue CertifiedWithGradient(const Eigen::MatrixXd& K) const;
   GoalValue Certified(const Eigen::MatrixXd& K) const;
   void AddFrequency(double w);
+  // Evaluations go through plant().memo when it is set (evaluation_memo.h): recorded there,
+  // replayed from it.
 
  private:
+  // The memo key's context (evaluation_memo.h): the requirement's id, the grid's size and
+  // frequencies.
+  std::string MemoContext() const;
+  // f(), or its values recorded in plant_.memo under (kind, MemoContext(), K).
+  std::vector<GoalValue> Memoised(char kind, const Eigen::MatrixXd& K,
+                                  const std::function<std::vector<GoalValue>()>& f) const;
+
   Requirement requirement_;
   GoalPlant plant_;
   std::optional<WeightedGainGoal> gain_;

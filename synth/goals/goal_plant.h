@@ -16,15 +16,26 @@
 // state matrix is A + B2 K (I - D22 K)^{-1} C2.
 
 #include <Eigen/Dense>
+#include <memory>
+#include <utility>
 
 #include "synth/lti/state_space.h"
 
 namespace ftc::goals {
 
+class EvaluationMemo;
+
 struct GoalPlant {
+  GoalPlant() = default;
+  GoalPlant(lti::StateSpace plant, int exogenous_inputs, int goal_outputs)
+      : P(std::move(plant)), nw(exogenous_inputs), nz(goal_outputs) {}
+
   lti::StateSpace P;
   int nw = 0;  // exogenous inputs (first nw inputs of P)
   int nz = 0;  // goal outputs (first nz outputs of P)
+  // Optional: the goals on this plant and its spectral abscissa record their evaluations here
+  // and replay recorded ones (evaluation_memo.h); copies of the plant share it. Null: none.
+  std::shared_ptr<EvaluationMemo> memo;
 
   int nu() const { return P.nu() - nw; }
   int ny() const { return P.ny() - nz; }

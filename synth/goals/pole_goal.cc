@@ -1,6 +1,9 @@
 #include "synth/goals/pole_goal.h"
 
 #include <cmath>
+#include <vector>
+
+#include "synth/goals/evaluation_memo.h"
 
 namespace ftc::goals {
 namespace {
@@ -50,8 +53,11 @@ Eigen::MatrixXcd EigenvalueGradient(const Eigen::EigenSolver<Eigen::MatrixXd>& e
 
 }  // namespace
 
-SpectralAbscissaValue ClosedLoopSpectralAbscissa(const GoalPlant& plant, const Eigen::MatrixXd& K,
-                                                 bool with_gradient) {
+namespace {
+
+// The spectral abscissa without the memo.
+SpectralAbscissaValue Abscissa(const GoalPlant& plant, const Eigen::MatrixXd& K,
+                               bool with_gradient) {
   const ClosedLoopStateMatrix cl = ClosedLoopA(plant, K);
   SpectralAbscissaValue out;
   out.dK = Eigen::MatrixXd::Zero(K.rows(), K.cols());
@@ -71,6 +77,18 @@ SpectralAbscissaValue ClosedLoopSpectralAbscissa(const GoalPlant& plant, const E
   out.value = p[best].real();
   if (with_gradient) out.dK = EigenvalueGradient(eig, best, cl).real();
   return out;
+}
+
+}  // namespace
+
+SpectralAbscissaValue ClosedLoopSpectralAbscissa(const GoalPlant& plant, const Eigen::MatrixXd& K,
+                                                 bool with_gradient) {
+  if (!plant.memo) return Abscissa(plant, K, with_gradient);
+  const GoalValue v = plant.memo->Lookup(MemoKey(with_gradient ? 'A' : 'a', "", K), [&] {
+    const SpectralAbscissaValue a = Abscissa(plant, K, with_gradient);
+    return std::vector<GoalValue>{GoalValue{a.value, std::nan(""), a.dK}};
+  })[0];
+  return SpectralAbscissaValue{v.value, v.dK};
 }
 
 double PoleRatio(std::complex<double> p, const PoleRegion& region) {

@@ -1,0 +1,87 @@
+#pragma once
+// A record of goal evaluations, in memory and in a file, so that a long deterministic tuning
+// run (hours of dense H-infinity synthesis on a plant of 500 states) can be stopped and resumed
+// where it stopped, with the result of one uninterrupted run.
+//
+// Every evaluation that goes through a GoalPlant's memo (goal_plant.h: goal.h's OnGrid,
+// OnGridPoints, Certified, CertifiedWithGradient and pole_goal.h's ClosedLoopSpectralAbscissa)
+// is a pure function of its key: what is evaluated (the kind, with or without gradient, the
+// goal's id and frequency grid) and the gain K, bit for bit. The memo maps each key to the
+// values that the evaluation returned. A deterministic run (seeded starts, no clock in its
+// decisions) asks the same keys in the same order, so a second run on the same file replays the
+// first one up to where it stopped, with the same values bit for bit, then computes on from
+// there: its result has the bytes that one uninterrupted run gives.
+//
+// File (binary, the host's byte order): the 8 bytes "FTCMEMO1", the u64 fingerprint of all
+// that the values depend on besides the key (the caller's: the plant, the goal's weights, the
+// build's version), then records
+//
+//   [u32 n][n key bytes][u32 m] m x {f64 value, f64 frequency, i64 rows, i64 cols,
+//   rows * cols f64 of dK (column-major)} [u64 FNV-1a of the bytes before it]
+//
+// Each record is appended and flushed when its evaluation returns, so a killed run loses at most
+// the evaluation it was computing. A record cut short (the kill came during its write) or whose
+// checksum fails ends the file: Open truncates the file there and appends after it.
+//
+// Guard against a stale file: the first recorded value that a run replays is also recomputed,
+// and it must equal the record bit for bit (value, frequency and dK), or Lookup throws
+// std::runtime_error naming the file. A file written by a build whose arithmetic differs (a
+// change of code, compiler or machine), or for a plant that the fingerprint does not
+// distinguish, is refused before it steers the run.
+//
+// Thread-safe: evaluations on several threads look up and record concurrently (a key computed
+// by two threads at once is recorded once; both get the same values).
+
+#include <Eigen/Dense>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "synth/goals/weighted_gain_goal.h"
+
+namespace ftc::goals {
+
+// FNV-1a, 64 bits (Fowler, Noll, Vo), continuing from `hash`: the record checksum and the
+// fingerprints' hash. Not a cryptographic hash: it detects a torn write, not tampering.
+inline constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
+std::uint64_t Fnv1a(const void* data, std::size_t bytes, std::uint64_t hash = kFnvOffset);
+// The fingerprint of a plant: its sizes (nx, inputs, outputs, nw, nz) and the bytes of A, B, C
+// and D, continuing from `hash`.
+std::uint64_t PlantFingerprint(const GoalPlant& plant, std::uint64_t hash = kFnvOffset);
+
+// A memo key: the kind byte, the bytes of `context` (e.g. the goal's id and grid), K's sizes
+// and K's bytes.
+std::string MemoKey(char kind, const std::string& context, const Eigen::MatrixXd& K);
+
+class EvaluationMemo {
+ public:
+  // In memory only (no file).
+  EvaluationMemo();
+  ~EvaluationMemo();
+  EvaluationMemo(const EvaluationMemo&) = delete;
+  EvaluationMemo& operator=(const EvaluationMemo&) = delete;
+
+  // The memo of `path`: its records when the file exists (a cut-short tail is truncated), else
+  // a new file with its header. Throws std::runtime_error naming the file when it cannot be
+  // read or written, is not a memo file, or was written for another fingerprint.
+  static std::shared_ptr<EvaluationMemo> Open(const std::string& path, std::uint64_t fingerprint);
+
+  // The recorded values of `key`, or compute() recorded under it (see the guard above for the
+  // first replayed value).
+  std::vector<GoalValue> Lookup(const std::string& key,
+                                const std::function<std::vector<GoalValue>()>& compute);
+
+  const std::string& path() const;  // empty in memory
+  long loaded() const;              // records read from the file by Open
+  long dropped_bytes() const;       // bytes of a cut-short tail that Open truncated
+  long replayed() const;            // lookups answered from the record
+  long computed() const;            // lookups that computed (and recorded) their values
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ftc::goals
