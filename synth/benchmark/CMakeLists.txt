@@ -11,4 +11,4 @@ ftc_add_library(benchmark
   reference_results.cc
 )
 target_link_libraries(ftc_benchmark PUBLIC ftc::tuner ftc::goals ftc::io ftc::lti Threads::Threads
-                      PRIVATE fmt::fmt)
+                      PRIVATE fmt::fmt ftc::version)

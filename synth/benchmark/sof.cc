@@ -10,6 +10,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "ftc_version.h"
+#include "synth/goals/evaluation_memo.h"
 #include "synth/goals/goal.h"
 #include "synth/goals/pole_goal.h"
 #include "synth/lti/frequency_response.h"
@@ -133,12 +135,30 @@ std::vector<Eigen::VectorXd> SofStartPoints(int n, int random_starts, double sta
   return starts;
 }
 
+std::uint64_t SofCheckpointFingerprint(const LftPlant& plant, int order) {
+  const std::string version = std::string("ftcsynth sof ") + FTC_VERSION;
+  return goals::PlantFingerprint(AugmentForOrder(plant, order).ToGoalPlant(),
+                                 goals::Fnv1a(version.data(), version.size()));
+}
+
 SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   if (options.random_starts < 0) throw std::invalid_argument("SolveSof: random_starts < 0");
   const LftPlant plant = AugmentForOrder(original, options.order);
   const int nu = plant.nu(), ny = plant.ny(), n = nu * ny;
-  const goals::GoalPlant gp = plant.ToGoalPlant();
+  goals::GoalPlant gp = plant.ToGoalPlant();
+  if (!options.checkpoint.empty()) {
+    gp.memo = goals::EvaluationMemo::Open(options.checkpoint,
+                                          SofCheckpointFingerprint(original, options.order));
+    if (options.progress) {
+      options.progress(fmt::format(
+          "{}: checkpoint {}: {} evaluations recorded{}", original.name, options.checkpoint,
+          gp.memo->loaded(),
+          gp.memo->dropped_bytes() > 0
+              ? fmt::format(" ({} bytes of a cut-short record dropped)", gp.memo->dropped_bytes())
+              : std::string()));
+    }
+  }
   const std::vector<double> grid = SofFrequencyGrid(original, options.grid_points);
 
   tuner::TuningProblem problem;
@@ -417,6 +437,14 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
     out.controller = lti::StateSpace::Make(
         out.K.topLeftCorner(k, k), out.K.topRightCorner(k, ny - k),
         out.K.bottomLeftCorner(nu - k, k), out.K.bottomRightCorner(nu - k, ny - k));
+  }
+  if (gp.memo) {
+    out.replayed = gp.memo->replayed();
+    out.computed = gp.memo->computed();
+    if (options.progress) {
+      options.progress(fmt::format("{}: checkpoint {}: {} evaluations replayed, {} computed",
+                                   original.name, options.checkpoint, out.replayed, out.computed));
+    }
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

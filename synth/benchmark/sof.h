@@ -126,6 +126,14 @@ struct SofOptions {
   double restart_agreement = 1e-3;
   // Progress lines, called from one thread at a time, never when null.
   std::function<void(const std::string&)> progress;
+  // A checkpoint: the file of an evaluation memo (synth/goals/evaluation_memo.h) that records
+  // every goal and abscissa evaluation of the run. Run again on the same file (after a stop or
+  // a kill), SolveSof replays the recorded evaluations and computes on from where the earlier
+  // run stopped: the same result, bit for bit, as one run without a stop (SolveSof's decisions
+  // read no clock). Any options may change between the runs; the file is tied to the plant
+  // (with its order's augmentation) and to the build by its fingerprint, and refused with
+  // std::runtime_error for another. Empty: none.
+  std::string checkpoint;
 };
 
 struct SofResult {
@@ -138,7 +146,14 @@ struct SofResult {
   double seconds = 0.0;  // wall time of SolveSof
   int best_start = 0;    // 0..random_starts: a start; above: a restart (sof.h)
   int evaluations = 0;   // epigraph evaluations over all starts
+  // With a checkpoint: the evaluations replayed from it and those computed (and recorded).
+  long replayed = 0;
+  long computed = 0;
 };
+
+// The checkpoint fingerprint of a plant (SofOptions::checkpoint): the augmented plant of
+// `order` (goals::PlantFingerprint) and the build's version.
+std::uint64_t SofCheckpointFingerprint(const LftPlant& plant, int order);
 
 // The augmented plant of order k (k = 0 returns the plant). Throws std::invalid_argument for
 // k < 0.

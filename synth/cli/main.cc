@@ -96,6 +96,9 @@ int main(int argc, char** argv) {
       "--time-limit", sof.time_limit,
       "Sparse path: wall seconds per plant after which the search stops and keeps its best "
       "stable K (default 480; 0: no limit; plants on the dense path have none)");
+  sof_cmd->add_option("--checkpoint", sof.checkpoint,
+                      "Dense path, one plant: record every evaluation in this file; run again "
+                      "on it to resume a stopped run with the same result");
   bool sof_quiet = false, sof_progress = false;
   sof_cmd->add_flag("--quiet", sof_quiet, "No progress lines on stderr");
   sof_cmd->add_flag("--progress", sof_progress,

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "synth/benchmark/lft_plant.h"
@@ -12,6 +13,7 @@
 #include "synth/benchmark/sof.h"
 #include "synth/benchmark/sparse_lft_plant.h"
 #include "synth/benchmark/sparse_sof.h"
+#include "synth/goals/evaluation_memo.h"
 #include "synth/io/input_error.h"
 #include "synth/io/json.h"
 
@@ -216,6 +218,29 @@ SofOutcome RunSofCommand(const SofCommandOptions& o) {
     plants = std::move(chosen);
   }
 
+  if (!o.checkpoint.empty()) {
+    if (plants.size() != 1) {
+      throw io::InputError(kCommandLine, 0, "--checkpoint", o.checkpoint,
+                           fmt::format("a checkpoint is of one plant, and {} has {} (choose one "
+                                       "with --plant)",
+                                       o.plants_path, plants.size()));
+    }
+    if (plants[0].sparse) {
+      throw io::InputError(kCommandLine, 0, "--checkpoint", o.checkpoint,
+                           "the checkpoint is the dense path's (add --path dense)");
+    }
+    try {  // refuse a file of another plant or build before the run
+      goals::EvaluationMemo::Open(o.checkpoint,
+                                  benchmark::SofCheckpointFingerprint(plants[0].dense, o.order));
+    } catch (const std::runtime_error& e) {
+      std::string what = e.what();  // without its "evaluation memo FILE: " (the value below)
+      const std::string prefix = "evaluation memo " + o.checkpoint + ": ";
+      if (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
+      throw io::InputError(kCommandLine, 0, "--checkpoint", o.checkpoint, what);
+    }
+    options.checkpoint = o.checkpoint;
+  }
+
   std::vector<benchmark::ReferenceResult> references;
   if (!o.reference_path.empty()) references = benchmark::LoadReferenceResults(o.reference_path);
   const bool compare = !o.reference_path.empty();
@@ -275,6 +300,10 @@ SofOutcome RunSofCommand(const SofCommandOptions& o) {
       item["stable"] = r.stable;
       item["tuner_norm"] = r.tuner_norm;
       item["seconds"] = r.seconds;
+      if (!options.checkpoint.empty()) {
+        item["replayed"] = r.replayed;
+        item["computed"] = r.computed;
+      }
       item["K"] = MatrixJson(r.K);
       if (o.order > 0) {
         io::Json c = io::Json::MakeObject();

@@ -1,7 +1,7 @@
 #pragma once
 // `ftcsynth sof --plants FILE [--plant NAME] [--order K] [--json] [--starts N] [--seed S]
-// [--threads T] [--solver slsqp|ipopt] [--path P] [--time-limit S] [--reference FILE]
-// [--quiet]`:
+// [--threads T] [--solver slsqp|ipopt] [--path P] [--time-limit S] [--checkpoint FILE]
+// [--reference FILE] [--quiet]`:
 // static-output-feedback (order 0) or
 // order-K H-infinity synthesis (synth/benchmark/sof.h) on every plant of a plants JSON file
 // (synth/benchmark/lft_plant.h, the COMPleib export format), or on the one named.
@@ -22,7 +22,10 @@
 // "open_loop_unstable", "closed_loop_unstable" (that count), "abscissa" (Arnoldi) and
 // "time_limit_reached". --time-limit S: the sparse path's phase 2 stops after S wall seconds per
 // plant (SparseSofOptions::time_limit_seconds, default 480; 0: no limit); an error with
-// --path dense, which has no limit.
+// --path dense, which has no limit. --checkpoint FILE (the dense path and one plant only, else
+// an io::InputError): every evaluation is recorded in FILE, and a run on the same FILE replays
+// them and computes on from where the earlier run stopped, with the result of one run without a
+// stop (synth/goals/evaluation_memo.h); a FILE of another plant or build is an io::InputError.
 
 #include <cstdint>
 #include <string>
@@ -47,6 +50,9 @@ struct SofCommandOptions {
   // output becomes a Markdown table beside them (norms, ratio, seconds, totals), the JSON items
   // get "reference_norm" and "reference_seconds". Empty: none.
   std::string reference_path;
+  // --checkpoint FILE: the dense path's evaluation memo (benchmark::SofOptions::checkpoint) for
+  // the one plant tuned; the JSON item gets "replayed" and "computed". Empty: none.
+  std::string checkpoint;
 };
 
 struct SofOutcome {

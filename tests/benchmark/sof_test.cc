@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -153,6 +156,51 @@ TEST(SolveSof, FirstOrderPlantReachesTheAnalyticOptimum) {
   ASSERT_TRUE(r.stable);
   EXPECT_NEAR(r.norm, 2.0 / std::sqrt(5.0), 1e-7);
   EXPECT_NEAR(r.K(0, 0), -0.25, 1e-3);  // the optimum is flat: |dK| ~ sqrt(dnorm)
+}
+
+// A checkpoint (SofOptions::checkpoint): a run that records its evaluations gives the bytes of a
+// run without one; a second run on the file replays every evaluation and computes none; a run
+// on a file cut partway through (a kill) replays the recorded part and computes the rest, with
+// the same bytes again (K, norm, evaluation count); another plant's file is refused. HE1 has
+// 2 x 1 gains and restarts, AC2 6 x 3 random starts on two threads.
+TEST(SolveSof, CheckpointResumesToTheBytesOfOneRun) {
+  for (const char* name : {"HE1", "AC2"}) {
+    const LftPlant plant = Plant(name);
+    SofOptions options;
+    options.threads = 2;
+    const SofResult plain = SolveSof(plant, options);
+    const std::string path = ::testing::TempDir() + "/sof_checkpoint_" + name + ".bin";
+    std::remove(path.c_str());
+    options.checkpoint = path;
+    auto same = [&](const SofResult& r, const char* what) {
+      EXPECT_TRUE(SameBytes(r.K, plain.K)) << name << " " << what;
+      EXPECT_EQ(r.norm, plain.norm) << name << " " << what;
+      EXPECT_EQ(r.evaluations, plain.evaluations) << name << " " << what;
+      EXPECT_EQ(r.best_start, plain.best_start) << name << " " << what;
+    };
+    const SofResult first = SolveSof(plant, options);
+    same(first, "recording");
+    EXPECT_GT(first.computed, 20) << name;
+    const SofResult replay = SolveSof(plant, options);
+    same(replay, "replay");
+    EXPECT_EQ(replay.computed, 0) << name;
+    EXPECT_EQ(replay.replayed, first.computed + first.replayed) << name;
+    // Killed partway: the file cut inside a record at about 40 % of its length.
+    std::filesystem::resize_file(path, std::filesystem::file_size(path) * 2 / 5 + 3);
+    const SofResult resumed = SolveSof(plant, options);
+    same(resumed, "resumed");
+    EXPECT_GT(resumed.replayed, 0) << name;
+    EXPECT_GT(resumed.computed, 0) << name;
+    EXPECT_EQ(resumed.replayed + resumed.computed, replay.replayed) << name;
+    // The file is of this plant, not of another one (nor of this plant's order-1 augmentation).
+    SofOptions other = options;
+    other.order = 1;
+    EXPECT_THROW(SolveSof(plant, other), std::runtime_error) << name;
+    EXPECT_THROW(SolveSof(Plant(std::string(name) == "HE1" ? "AC2" : "HE1"), options),
+                 std::runtime_error)
+        << name;
+    std::remove(path.c_str());
+  }
 }
 
 // Order k: the static gain on the augmented plant is the k-th order controller on the plant.

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -185,6 +186,46 @@ TEST(SofCli, TimeLimitStopsTheSparseSearchAndIsReported) {
   EXPECT_EQ(order.status, 2);
   EXPECT_NE(order.err.find("--time-limit"), std::string::npos) << order.err;
   std::remove(path.c_str());
+}
+
+// --checkpoint: the second run on the file replays every evaluation (the JSON says so) and gives
+// the first run's K and norm; a file of another plant, several plants or the sparse path are
+// errors with the option and the value in one line (exit 2), and leave no file behind.
+TEST(SofCli, CheckpointReplaysTheRunAndRefusesBadUse) {
+  const std::string memo = ::testing::TempDir() + "/sof_cli_checkpoint.bin";
+  std::remove(memo.c_str());
+  const std::string run =
+      kExe + " sof --plants " + kPlants + " --json --quiet --checkpoint " + memo;
+  const auto first = ftc::testing::RunCommand(run + " --plant HE1");
+  ASSERT_EQ(first.status, 0) << first.err;
+  const auto second = ftc::testing::RunCommand(run + " --plant HE1");
+  ASSERT_EQ(second.status, 0) << second.err;
+  const ftc::io::Node a = ftc::io::Node::LoadString(first.out, "first.json").At(0);
+  const ftc::io::Node b = ftc::io::Node::LoadString(second.out, "second.json").At(0);
+  EXPECT_GT(a["computed"].AsDouble(), 0.0);
+  EXPECT_EQ(b["computed"].AsDouble(), 0.0);
+  EXPECT_EQ(b["replayed"].AsDouble(), a["computed"].AsDouble() + a["replayed"].AsDouble());
+  EXPECT_EQ(a["norm"].AsDouble(), b["norm"].AsDouble());
+  EXPECT_EQ(a["K"].At(0).At(0).AsDouble(), b["K"].At(0).At(0).AsDouble());
+  EXPECT_EQ(a["K"].At(1).At(0).AsDouble(), b["K"].At(1).At(0).AsDouble());
+
+  const auto other = ftc::testing::RunCommand(run + " --plant AC2");
+  EXPECT_EQ(other.status, 2);
+  EXPECT_NE(other.err.find("--checkpoint"), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("recorded for another problem"), std::string::npos) << other.err;
+  EXPECT_TRUE(other.out.empty());
+  std::remove(memo.c_str());
+  const auto all = ftc::testing::RunCommand(run);
+  EXPECT_EQ(all.status, 2);
+  EXPECT_NE(all.err.find("a checkpoint is of one plant"), std::string::npos) << all.err;
+  const std::string heat = ::testing::TempDir() + "/heat30_coo_checkpoint.json";
+  std::ofstream(heat) << "[" << ftc::testing::HeatPlantJson(30) << "]\n";
+  const auto sparse =
+      ftc::testing::RunCommand(kExe + " sof --plants " + heat + " --quiet --checkpoint " + memo);
+  EXPECT_EQ(sparse.status, 2);
+  EXPECT_NE(sparse.err.find("the checkpoint is the dense path's"), std::string::npos) << sparse.err;
+  EXPECT_FALSE(std::filesystem::exists(memo));
+  std::remove(heat.c_str());
 }
 
 }  // namespace
