@@ -132,7 +132,7 @@ struct SofOptions {
   // run stopped: the same result, bit for bit, as one run without a stop (SolveSof's decisions
   // read no clock). Any options may change between the runs; the file is tied to the plant
   // (with its order's augmentation) and to the build by its fingerprint, and refused with
-  // std::runtime_error for another. Empty: none.
+  // goals::EvaluationMemoError for another. Empty: none.
   std::string checkpoint;
 };
 

@@ -135,6 +135,15 @@ class ReferenceTable {
   double reference_seconds_ = 0.0, seconds_ = 0.0;
 };
 
+// A failure of the --checkpoint file as a bad input: the option, the file and the reason
+// (without the memo's own "evaluation memo FILE: ").
+io::InputError CheckpointError(const std::string& path, const goals::EvaluationMemoError& e) {
+  std::string what = e.what();
+  const std::string prefix = "evaluation memo " + path + ": ";
+  if (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
+  return io::InputError(kCommandLine, 0, "--checkpoint", path, what);
+}
+
 }  // namespace
 
 SofOutcome RunSofCommand(const SofCommandOptions& o) {
@@ -232,11 +241,8 @@ SofOutcome RunSofCommand(const SofCommandOptions& o) {
     try {  // refuse a file of another plant or build before the run
       goals::EvaluationMemo::Open(o.checkpoint,
                                   benchmark::SofCheckpointFingerprint(plants[0].dense, o.order));
-    } catch (const std::runtime_error& e) {
-      std::string what = e.what();  // without its "evaluation memo FILE: " (the value below)
-      const std::string prefix = "evaluation memo " + o.checkpoint + ": ";
-      if (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
-      throw io::InputError(kCommandLine, 0, "--checkpoint", o.checkpoint, what);
+    } catch (const goals::EvaluationMemoError& e) {
+      throw CheckpointError(o.checkpoint, e);
     }
     options.checkpoint = o.checkpoint;
   }
@@ -284,7 +290,12 @@ SofOutcome RunSofCommand(const SofCommandOptions& o) {
       continue;
     }
     const benchmark::LftPlant& plant = any.dense;
-    const benchmark::SofResult r = benchmark::SolveSof(plant, options);
+    benchmark::SofResult r;
+    try {
+      r = benchmark::SolveSof(plant, options);
+    } catch (const goals::EvaluationMemoError& e) {  // e.g. a record of another build
+      throw CheckpointError(o.checkpoint, e);
+    }
     out.all_stable = out.all_stable && r.stable;
     total += r.seconds;
     if (o.json) {

@@ -142,7 +142,7 @@ struct EvaluationMemo::Impl {
     if (file != nullptr) std::fclose(file);
   }
   [[noreturn]] void Fail(const std::string& what) const {
-    throw std::runtime_error(fmt::format("evaluation memo {}: {}", path, what));
+    throw EvaluationMemoError(fmt::format("evaluation memo {}: {}", path, what));
   }
 };
 

@@ -25,7 +25,7 @@
 //
 // Guard against a stale file: the first recorded value that a run replays is also recomputed,
 // and it must equal the record bit for bit (value, frequency and dK), or Lookup throws
-// std::runtime_error naming the file. A file written by a build whose arithmetic differs (a
+// EvaluationMemoError naming the file. A file written by a build whose arithmetic differs (a
 // change of code, compiler or machine), or for a plant that the fingerprint does not
 // distinguish, is refused before it steers the run.
 //
@@ -36,6 +36,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,13 @@ std::uint64_t PlantFingerprint(const GoalPlant& plant, std::uint64_t hash = kFnv
 // and K's bytes.
 std::string MemoKey(char kind, const std::string& context, const Eigen::MatrixXd& K);
 
+// Every failure of a memo's file: unreadable, unwritable, not a memo, another fingerprint, a
+// stale record. The message names the file.
+class EvaluationMemoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class EvaluationMemo {
  public:
   // In memory only (no file).
@@ -64,7 +72,7 @@ class EvaluationMemo {
   EvaluationMemo& operator=(const EvaluationMemo&) = delete;
 
   // The memo of `path`: its records when the file exists (a cut-short tail is truncated), else
-  // a new file with its header. Throws std::runtime_error naming the file when it cannot be
+  // a new file with its header. Throws EvaluationMemoError naming the file when it cannot be
   // read or written, is not a memo file, or was written for another fingerprint.
   static std::shared_ptr<EvaluationMemo> Open(const std::string& path, std::uint64_t fingerprint);
 

@@ -6,13 +6,13 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "synth/benchmark/heat_plant.h"
 #include "synth/benchmark/lft_plant.h"
 #include "synth/benchmark/sof.h"
+#include "synth/goals/evaluation_memo.h"
 #include "synth/io/input_error.h"
 #include "synth/lti/frequency_response.h"
 #include "synth/lti/hinf_norm.h"
@@ -195,9 +195,9 @@ TEST(SolveSof, CheckpointResumesToTheBytesOfOneRun) {
     // The file is of this plant, not of another one (nor of this plant's order-1 augmentation).
     SofOptions other = options;
     other.order = 1;
-    EXPECT_THROW(SolveSof(plant, other), std::runtime_error) << name;
+    EXPECT_THROW(SolveSof(plant, other), goals::EvaluationMemoError) << name;
     EXPECT_THROW(SolveSof(Plant(std::string(name) == "HE1" ? "AC2" : "HE1"), options),
-                 std::runtime_error)
+                 goals::EvaluationMemoError)
         << name;
     std::remove(path.c_str());
   }

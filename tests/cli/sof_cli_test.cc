@@ -5,14 +5,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "synth/benchmark/lft_plant.h"
+#include "synth/goals/evaluation_memo.h"
 #include "synth/io/yaml_node.h"
 #include "synth/lti/frequency_response.h"
 #include "synth/lti/hinf_norm.h"
@@ -208,6 +212,40 @@ TEST(SofCli, CheckpointReplaysTheRunAndRefusesBadUse) {
   EXPECT_EQ(a["norm"].AsDouble(), b["norm"].AsDouble());
   EXPECT_EQ(a["K"].At(0).At(0).AsDouble(), b["K"].At(0).At(0).AsDouble());
   EXPECT_EQ(a["K"].At(1).At(0).AsDouble(), b["K"].At(1).At(0).AsDouble());
+
+  // A file whose first record's value was changed (its checksum made to match): as if written
+  // by a build whose arithmetic differs. Refused when the run replays it, exit 2.
+  {
+    std::fstream f(memo, std::ios::in | std::ios::out | std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    std::size_t at = 16;  // "FTCMEMO1" and the fingerprint
+    auto u32 = [&](std::size_t i) {
+      std::uint32_t v;
+      std::memcpy(&v, bytes.data() + i, 4);
+      return v;
+    };
+    const std::size_t value_at = at + 4 + u32(at) + 4;
+    std::size_t end = value_at;
+    for (std::uint32_t k = 0; k < u32(value_at - 4); ++k) {
+      std::int64_t rows, cols;
+      std::memcpy(&rows, bytes.data() + end + 16, 8);
+      std::memcpy(&cols, bytes.data() + end + 24, 8);
+      end += 32 + 8 * static_cast<std::size_t>(rows * cols);
+    }
+    double value;
+    std::memcpy(&value, bytes.data() + value_at, 8);
+    value = std::nextafter(value, 1e300);
+    std::memcpy(bytes.data() + value_at, &value, 8);
+    const std::uint64_t checksum = ftc::goals::Fnv1a(bytes.data() + at, end - at);
+    std::memcpy(bytes.data() + end, &checksum, 8);
+    f.seekp(0);
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
+  const auto stale = ftc::testing::RunCommand(run + " --plant HE1");
+  EXPECT_EQ(stale.status, 2) << stale.err;
+  EXPECT_NE(stale.err.find("--checkpoint"), std::string::npos) << stale.err;
+  EXPECT_NE(stale.err.find("differs from this build's"), std::string::npos) << stale.err;
+  EXPECT_TRUE(stale.out.empty());
 
   const auto other = ftc::testing::RunCommand(run + " --plant AC2");
   EXPECT_EQ(other.status, 2);

@@ -141,7 +141,7 @@ void ExpectOpenFails(const std::string& path, std::uint64_t fingerprint, const s
   try {
     EvaluationMemo::Open(path, fingerprint);
     ADD_FAILURE() << "no error for " << path;
-  } catch (const std::runtime_error& e) {
+  } catch (const EvaluationMemoError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find(path), std::string::npos) << m;
     EXPECT_NE(m.find(what), std::string::npos) << m;
@@ -166,7 +166,7 @@ TEST(EvaluationMemo, RefusesAnotherFingerprintAForeignFileAndAStaleRecord) {
       return v;
     });
     ADD_FAILURE() << "a stale record was replayed";
-  } catch (const std::runtime_error& e) {
+  } catch (const EvaluationMemoError& e) {
     EXPECT_NE(std::string(e.what()).find("differs from this build's"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
   }
