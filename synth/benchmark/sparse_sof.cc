@@ -40,6 +40,12 @@ Eigen::VectorXd Vec(const Eigen::MatrixXd& K) {
   return Eigen::Map<const Eigen::VectorXd>(K.data(), K.size());
 }
 
+// The time limit's clock (SparseSofOptions::clock): its reading, or steady_clock's seconds.
+double ClockSeconds(const SparseSofOptions& o) {
+  if (o.clock) return o.clock();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 double Seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -204,8 +210,7 @@ class Start {
   Start(const SparseLftPlant& plant, const SparseSofOptions& options,
         const SparseSearchDepth& depth, double sigma,
         const std::vector<std::complex<double>>& shifts, double target, const NyquistCount& nyquist,
-        int index, std::chrono::steady_clock::time_point deadline,
-        std::function<void(const std::string&)> progress)
+        int index, double deadline, std::function<void(const std::string&)> progress)
       : plant_(plant),
         o_(options),
         depth_(depth),
@@ -606,7 +611,7 @@ class Start {
     if (progress_) progress_(fmt::format("{} start {}: {}", plant_.name, index_, line));
   }
 
-  bool TimeUp() const { return std::chrono::steady_clock::now() >= deadline_; }
+  bool TimeUp() const { return ClockSeconds(o_) >= deadline_; }
 
   void TimeLimitReached(const std::string& where) {
     time_limit_reached_ = true;
@@ -630,7 +635,7 @@ class Start {
   NyquistCount nyquist_;
   double target_;
   int index_;
-  std::chrono::steady_clock::time_point deadline_;
+  double deadline_;  // on ClockSeconds' clock; +inf: no limit
   std::function<void(const std::string&)> progress_;
   int nu_, ny_;
   lti::SparseResponseOptions response_;
@@ -651,12 +656,7 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
   if (!(options.time_limit_seconds > 0.0)) {
     throw std::invalid_argument("SolveSparseSof: time_limit_seconds must be > 0 (inf: no limit)");
   }
-  // A limit of 1e9 s (31 years) or more is none: t0 + limit could overflow the clock's
-  // nanoseconds (about 292 years) for limits far above it.
-  const auto deadline = options.time_limit_seconds < 1e9
-                            ? t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                       std::chrono::duration<double>(options.time_limit_seconds))
-                            : std::chrono::steady_clock::time_point::max();
+  const double deadline = ClockSeconds(options) + options.time_limit_seconds;  // inf: none
   const int nu = plant.nu(), ny = plant.ny(), n = nu * ny;
   SparseSofResult out;
   std::mutex progress_mutex;

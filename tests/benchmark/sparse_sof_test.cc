@@ -8,6 +8,7 @@
 #include <complex>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <regex>
 #include <stdexcept>
 #include <string>
@@ -216,6 +217,58 @@ TEST(SparseSof, TimeLimitStopsPhaseTwoAndKeepsTheStabilisingGain) {
     bad.time_limit_seconds = limit;
     EXPECT_THROW(SolveSparseSof(p, bad), std::invalid_argument) << limit;
   }
+}
+
+// The limit inside a round, made deterministic by a clock that ticks one second per reading
+// (SparseSofOptions::clock): reading 1 is the call's start, reading 2 the check before round 0,
+// then one reading before each BFGS iteration of the round. A limit of 2 s stops round 0's BFGS
+// before its first iteration: the round did not move, so it is neither stepped nor swept again.
+// A limit of 3 s lets one iteration run: the round skips its epigraph step, sweeps the moved
+// point and keeps it where that sweep is lower. Both end stable and certified, the same bytes
+// on every run.
+TEST(SparseSof, ATickingClockStopsARoundInsideItsBfgs) {
+  const SparseLftPlant p = HeatPlant(30);
+  auto run = [&](double limit, std::string* lines) {
+    SparseSofOptions o;
+    o.random_starts = 0;
+    o.threads = 1;
+    o.deep.outer_rounds = 2;
+    o.deep.passes = 1;
+    o.time_limit_seconds = limit;
+    auto ticks = std::make_shared<double>(0.0);
+    o.clock = [ticks] { return *ticks += 1.0; };
+    o.progress = [lines](const std::string& l) {
+      if (lines != nullptr) *lines += l + "\n";
+    };
+    return SolveSparseSof(p, o);
+  };
+  std::string unmoved, moved;
+  const SparseSofResult a = run(2.0, &unmoved);
+  EXPECT_TRUE(a.time_limit_reached);
+  EXPECT_NE(unmoved.find("start 0: time limit of 2 s reached in round 0"), std::string::npos)
+      << unmoved;
+  EXPECT_EQ(unmoved.find(": round 0:"), std::string::npos) << unmoved;  // no step, no sweep
+  const SparseSofResult b = run(3.0, &moved);
+  EXPECT_TRUE(b.time_limit_reached);
+  const std::size_t round = moved.find("start 0: round 0:");
+  ASSERT_NE(round, std::string::npos) << moved;
+  const std::string line = moved.substr(round, moved.find('\n', round) - round);
+  EXPECT_NE(line.find("1 iterations, stopped"), std::string::npos) << line;
+  EXPECT_NE(line.find("skipped: time limit"), std::string::npos) << line;
+  EXPECT_NE(moved.find("start 0: time limit of 3 s reached in round 0"), std::string::npos)
+      << moved;
+  EXPECT_EQ(moved.find(": round 1:"), std::string::npos) << moved;
+  EXPECT_GT(b.evaluations, a.evaluations);
+  for (const SparseSofResult* r : {&a, &b}) {
+    ASSERT_TRUE(r->stable);
+    EXPECT_TRUE(r->certified);
+    EXPECT_LT(DenseAbscissa(p, r->K), 0.0);
+  }
+  EXPECT_LE(b.norm, a.norm * (1.0 + 1e-9));  // the moved point is kept only when it is lower
+  const SparseSofResult again = run(3.0, nullptr);
+  ASSERT_EQ(again.K.size(), b.K.size());
+  EXPECT_EQ(std::memcmp(again.K.data(), b.K.data(), sizeof(double) * b.K.size()), 0);
+  EXPECT_EQ(again.evaluations, b.evaluations);
 }
 
 }  // namespace
