@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -83,6 +84,11 @@ bool Parse(const std::string& in, std::size_t& at, std::string& key,
   return true;
 }
 
+// The kind of a key (MemoKey's first byte; 0 for an empty key).
+std::size_t Kind(const std::string& key) {
+  return key.empty() ? 0 : static_cast<unsigned char>(key[0]);
+}
+
 bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
 
 bool SameBits(const std::vector<GoalValue>& a, const std::vector<GoalValue>& b) {
@@ -134,7 +140,8 @@ struct EvaluationMemo::Impl {
   std::FILE* file = nullptr;  // append-only; null in memory
   std::mutex mutex;           // guards records, file and verified
   std::unordered_map<std::string, std::vector<GoalValue>> records;
-  bool verified = false;  // the first replayed value was recomputed and matched
+  // Per kind (a key's first byte): its first replayed value was recomputed and matched.
+  std::array<bool, 256> verified{};
   long loaded = 0, dropped_bytes = 0;
   std::atomic<long> replayed{0}, computed{0};
 
@@ -205,7 +212,7 @@ std::vector<GoalValue> EvaluationMemo::Lookup(
     std::lock_guard<std::mutex> lock(m.mutex);
     const auto it = m.records.find(key);
     if (it != m.records.end()) {
-      if (m.verified) {
+      if (m.verified[Kind(key)]) {
         ++m.replayed;
         return it->second;
       }
@@ -220,7 +227,7 @@ std::vector<GoalValue> EvaluationMemo::Lookup(
           "a recorded evaluation differs from this build's (written by another build, "
           "compiler or machine, or for another plant): delete the file to start afresh");
     }
-    m.verified = true;
+    m.verified[Kind(key)] = true;
     ++m.replayed;
     return values;
   }

@@ -23,11 +23,13 @@
 // the evaluation it was computing. A record cut short (the kill came during its write) or whose
 // checksum fails ends the file: Open truncates the file there and appends after it.
 //
-// Guard against a stale file: the first recorded value that a run replays is also recomputed,
-// and it must equal the record bit for bit (value, frequency and dK), or Lookup throws
-// EvaluationMemoError naming the file. A file written by a build whose arithmetic differs (a
-// change of code, compiler or machine), or for a plant that the fingerprint does not
-// distinguish, is refused before it steers the run.
+// Guard against a stale file: the first recorded value of each kind of evaluation (MemoKey's
+// kind: grid values, with and without gradients, exact values, abscissae) that a run replays is
+// also recomputed, and it must equal the record bit for bit (value, frequency and dK), or
+// Lookup throws EvaluationMemoError naming the file. A file written by a build whose arithmetic
+// differs (a change of code, compiler or machine), or for a plant that the fingerprint does not
+// distinguish, is refused before it steers the run; a build that differs only in evaluations
+// that the check does not meet is not detected.
 //
 // Thread-safe: evaluations on several threads look up and record concurrently (a key computed
 // by two threads at once is recorded once; both get the same values).
@@ -77,7 +79,7 @@ class EvaluationMemo {
   static std::shared_ptr<EvaluationMemo> Open(const std::string& path, std::uint64_t fingerprint);
 
   // The recorded values of `key`, or compute() recorded under it (see the guard above for the
-  // first replayed value).
+  // first replayed value of each kind).
   std::vector<GoalValue> Lookup(const std::string& key,
                                 const std::function<std::vector<GoalValue>()>& compute);
 

@@ -97,6 +97,35 @@ TEST(EvaluationMemo, ReplaysRecordsBitForBitAndRecomputesOnlyTheFirst) {
   std::remove(path.c_str());
 }
 
+// The check is per kind of evaluation: the first replay of each kind recomputes, later ones
+// of that kind do not.
+TEST(EvaluationMemo, EachKindIsRecomputedOnItsFirstReplay) {
+  const std::string path = TempPath("memo_kinds.bin");
+  const Eigen::MatrixXd K1 = Eigen::MatrixXd::Constant(1, 1, 1.0);
+  const Eigen::MatrixXd K2 = Eigen::MatrixXd::Constant(1, 1, 2.0);
+  {
+    auto memo = EvaluationMemo::Open(path, 5);
+    for (char kind : {'c', 'a'}) {
+      for (const Eigen::MatrixXd* K : {&K1, &K2}) {
+        memo->Lookup(MemoKey(kind, "", *K), [] { return ValuesOf(1); });
+      }
+    }
+  }
+  auto memo = EvaluationMemo::Open(path, 5);
+  int calls = 0;
+  for (char kind : {'c', 'a'}) {
+    for (const Eigen::MatrixXd* K : {&K1, &K2}) {
+      memo->Lookup(MemoKey(kind, "", *K), [&calls] {
+        ++calls;
+        return ValuesOf(1);
+      });
+    }
+  }
+  EXPECT_EQ(calls, 2);
+  EXPECT_EQ(memo->replayed(), 4);
+  std::remove(path.c_str());
+}
+
 TEST(EvaluationMemo, CutShortOrCorruptTailEndsTheFileAndIsTruncated) {
   const std::string path = TempPath("memo_tail.bin");
   Record(path, 2);
