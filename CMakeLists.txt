@@ -84,7 +84,8 @@ function(ftc_add_test name)
   endif()
 endfunction()
 
-# The version, one macro: FTC_VERSION in "ftc_version.h" (link ftc::version), from project().
+# The version and the build's identity: FTC_VERSION (from project()) and FTC_BUILD_ID (compiler,
+# build type, sanitizers) in "ftc_version.h" (link ftc::version).
 configure_file(synth/base/ftc_version.h.in ${PROJECT_BINARY_DIR}/include/ftc_version.h @ONLY)
 add_library(ftc_version INTERFACE)
 add_library(ftc::version ALIAS ftc_version)

@@ -136,7 +136,7 @@ std::vector<Eigen::VectorXd> SofStartPoints(int n, int random_starts, double sta
 }
 
 std::uint64_t SofCheckpointFingerprint(const LftPlant& plant, int order) {
-  const std::string version = std::string("ftcsynth sof ") + FTC_VERSION;
+  const std::string version = std::string("ftcsynth sof ") + FTC_VERSION + " " + FTC_BUILD_ID;
   return goals::PlantFingerprint(AugmentForOrder(plant, order).ToGoalPlant(),
                                  goals::Fnv1a(version.data(), version.size()));
 }
@@ -332,10 +332,15 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
   };
 
   const int count = static_cast<int>(starts.size());
+  // A memo's failure inside an inner solver is caught there; it ends the run here.
+  const auto memo_check = [&gp] {
+    if (gp.memo) gp.memo->ThrowIfFailed();
+  };
   parallel::ParallelFor(count, options.threads, [&](int s) {
     stabilise(static_cast<std::size_t>(s));
     cycle_step(static_cast<std::size_t>(s), 0);
   });
+  memo_check();
   // The prune: after cycle 0 every start has its first tuned and polished value; a start
   // that is unstable or above prune_ratio times the best stable one does no further cycles
   // (the decision reads all cycle-0 results, so it is the same for any thread count).
@@ -363,6 +368,7 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
       cycle_step(i, cycle);
     }
   });
+  memo_check();
 
   // Restarts from perturbed copies of the best start's point: x + restart_scale |x|_inf
   // N(0, I), restart r drawn from a generator seeded with (seed, r), each then run as a start
@@ -411,6 +417,7 @@ SofResult SolveSof(const LftPlant& original, const SofOptions& options) {
           if (!state[i].go_on) break;
         }
       });
+      memo_check();
     }
   }
 

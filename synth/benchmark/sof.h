@@ -130,9 +130,11 @@ struct SofOptions {
   // every goal and abscissa evaluation of the run. Run again on the same file (after a stop or
   // a kill), SolveSof replays the recorded evaluations and computes on from where the earlier
   // run stopped: the same result, bit for bit, as one run without a stop (SolveSof's decisions
-  // read no clock). Any options may change between the runs; the file is tied to the plant
-  // (with its order's augmentation) and to the build by its fingerprint, and refused with
-  // goals::EvaluationMemoError for another. Empty: none.
+  // read no clock). Any options may change between the runs (evaluations the runs share are
+  // replayed). The file is tied by its fingerprint to the plant (with its order's
+  // augmentation), the version and the build (FTC_BUILD_ID: compiler, build type), and
+  // refused with goals::EvaluationMemoError for another; within one version, a changed source
+  // is caught where the first replayed value of a kind differs. Empty: none.
   std::string checkpoint;
 };
 
@@ -152,7 +154,7 @@ struct SofResult {
 };
 
 // The checkpoint fingerprint of a plant (SofOptions::checkpoint): the augmented plant of
-// `order` (goals::PlantFingerprint) and the build's version.
+// `order` (goals::PlantFingerprint), the version and the build's identity (ftc_version.h).
 std::uint64_t SofCheckpointFingerprint(const LftPlant& plant, int order);
 
 // The augmented plant of order k (k = 0 returns the plant). Throws std::invalid_argument for

@@ -177,9 +177,10 @@ struct SparseSofOptions {
   // limit). The default keeps a run within 10 minutes: the largest HF2D plants (4,489 states)
   // take 5 minutes on two quiet cores, 10 beside another job of two threads.
   double time_limit_seconds = 480.0;
-  // The clock of the limit: seconds, read once at the call's start and at every check. Null:
-  // std::chrono::steady_clock. Another clock makes the stop deterministic (a test's clock that
-  // ticks once per reading stops the search at a given check, with one thread).
+  // The clock of the limit: seconds, read once at the call's start and at every check, from
+  // every start's thread at once (so it must be thread-safe). Null: std::chrono::steady_clock.
+  // Another clock makes the stop deterministic (a test's clock that ticks once per reading
+  // stops the search at a given check, with one thread).
   std::function<double()> clock;
   // Progress lines, called from one thread at a time, never when null.
   std::function<void(const std::string&)> progress;

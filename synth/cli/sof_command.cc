@@ -238,13 +238,7 @@ SofOutcome RunSofCommand(const SofCommandOptions& o) {
       throw io::InputError(kCommandLine, 0, "--checkpoint", o.checkpoint,
                            "the checkpoint is the dense path's (add --path dense)");
     }
-    try {  // refuse a file of another plant or build before the run
-      goals::EvaluationMemo::Open(o.checkpoint,
-                                  benchmark::SofCheckpointFingerprint(plants[0].dense, o.order));
-    } catch (const goals::EvaluationMemoError& e) {
-      throw CheckpointError(o.checkpoint, e);
-    }
-    options.checkpoint = o.checkpoint;
+    options.checkpoint = o.checkpoint;  // opened (or refused) as the run starts
   }
 
   std::vector<benchmark::ReferenceResult> references;

@@ -1,6 +1,7 @@
 #include "synth/goals/evaluation_memo.h"
 
 #include <fmt/format.h>
+#include <sys/file.h>
 
 #include <array>
 #include <atomic>
@@ -8,9 +9,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <unordered_map>
@@ -53,35 +56,46 @@ std::string Serialise(const std::string& key, const std::vector<GoalValue>& valu
   return r;
 }
 
-// One record of `in` from `at`; false (and `at` unchanged) when it is cut short, malformed or
-// fails its checksum.
-bool Parse(const std::string& in, std::size_t& at, std::string& key,
-           std::vector<GoalValue>& values) {
+enum class ParseResult { kRecord, kShort, kCorrupt };
+
+// One record of `in` from `at` (advancing `at` past it): kShort where the bytes end before the
+// record does (a write cut short), kCorrupt where a complete record fails its checksum or its
+// sizes make no sense (`at` unchanged for both).
+ParseResult Parse(const std::string& in, std::size_t& at, std::string& key,
+                  std::vector<GoalValue>& values) {
   std::size_t p = at;
   std::uint32_t n = 0, m = 0;
-  if (!Get(in, p, n) || in.size() - p < n) return false;
+  if (!Get(in, p, n) || in.size() - p < n) return ParseResult::kShort;
   key.assign(in, p, n);
   p += n;
-  if (!Get(in, p, m)) return false;
+  if (!Get(in, p, m)) return ParseResult::kShort;
+  constexpr std::size_t kMinValueBytes = 4 * 8;  // value, frequency, rows, cols
+  if (m > (in.size() - p) / kMinValueBytes) return ParseResult::kShort;
   values.assign(m, GoalValue{});
   for (GoalValue& v : values) {
     std::int64_t rows = 0, cols = 0;
     if (!Get(in, p, v.value) || !Get(in, p, v.frequency) || !Get(in, p, rows) ||
         !Get(in, p, cols)) {
-      return false;
+      return ParseResult::kShort;
     }
-    if (rows < 0 || cols < 0 || (rows > 0 && cols > (1 << 30) / rows)) return false;
-    const std::size_t bytes = sizeof(double) * static_cast<std::size_t>(rows * cols);
-    if (in.size() - p < bytes) return false;
+    if (rows < 0 || cols < 0 ||
+        (rows > 0 && cols > std::numeric_limits<std::int64_t>::max() / rows)) {
+      return ParseResult::kCorrupt;
+    }
+    const std::uint64_t entries =
+        static_cast<std::uint64_t>(rows) * static_cast<std::uint64_t>(cols);
+    if (entries > (in.size() - p) / sizeof(double)) return ParseResult::kShort;
+    const std::size_t bytes = sizeof(double) * static_cast<std::size_t>(entries);
     v.dK.resize(rows, cols);
     if (bytes > 0) std::memcpy(v.dK.data(), in.data() + p, bytes);
     p += bytes;
   }
   const std::uint64_t expected = Fnv1a(in.data() + at, p - at);
   std::uint64_t checksum = 0;
-  if (!Get(in, p, checksum) || checksum != expected) return false;
+  if (!Get(in, p, checksum)) return ParseResult::kShort;
+  if (checksum != expected) return ParseResult::kCorrupt;
   at = p;
-  return true;
+  return ParseResult::kRecord;
 }
 
 // The kind of a key (MemoKey's first byte; 0 for an empty key).
@@ -144,12 +158,24 @@ struct EvaluationMemo::Impl {
   std::array<bool, 256> verified{};
   long loaded = 0, dropped_bytes = 0;
   std::atomic<long> replayed{0}, computed{0};
+  // The first failure, rethrown by every later Lookup and by ThrowIfFailed: a failure inside
+  // an inner solver's callback (NLopt, Ipopt) is caught there, and the run must not go on.
+  std::exception_ptr failure;
 
   ~Impl() {
-    if (file != nullptr) std::fclose(file);
+    if (file != nullptr) std::fclose(file);  // also releases the lock
   }
   [[noreturn]] void Fail(const std::string& what) const {
     throw EvaluationMemoError(fmt::format("evaluation memo {}: {}", path, what));
+  }
+  // Fail, remembering the failure (call with `mutex` held).
+  [[noreturn]] void FailSticky(const std::string& what) {
+    try {
+      Fail(what);
+    } catch (...) {
+      failure = std::current_exception();
+      throw;
+    }
   }
 };
 
@@ -161,11 +187,19 @@ std::shared_ptr<EvaluationMemo> EvaluationMemo::Open(const std::string& path,
   auto memo = std::make_shared<EvaluationMemo>();
   Impl& m = *memo->impl_;
   m.path = path;
-  std::error_code ec;
-  const bool exists = std::filesystem::exists(path, ec);
-  if (!exists) {
-    m.file = std::fopen(path.c_str(), "wb");
-    if (m.file == nullptr) m.Fail(fmt::format("cannot create: {}", std::strerror(errno)));
+  // Opened for reading and appending (created when missing), and locked: two runs on one file
+  // would interleave their records.
+  m.file = std::fopen(path.c_str(), "a+b");
+  if (m.file == nullptr) m.Fail(fmt::format("cannot open: {}", std::strerror(errno)));
+  if (flock(fileno(m.file), LOCK_EX | LOCK_NB) != 0) {
+    m.Fail(errno == EWOULDBLOCK ? std::string("in use by another run")
+                                : fmt::format("cannot lock: {}", std::strerror(errno)));
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) m.Fail(fmt::format("cannot read: {}", std::strerror(errno)));
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) m.Fail("cannot read: a read error");
+  if (bytes.empty()) {  // new (or left empty by a kill before its header): write the header
     std::string header(kMagic, sizeof(kMagic));
     Put(header, fingerprint);
     if (std::fwrite(header.data(), 1, header.size(), m.file) != header.size() ||
@@ -174,9 +208,6 @@ std::shared_ptr<EvaluationMemo> EvaluationMemo::Open(const std::string& path,
     }
     return memo;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) m.Fail(fmt::format("cannot read: {}", std::strerror(errno)));
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (bytes.size() < kHeaderBytes || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) {
     m.Fail("not an evaluation memo (no FTCMEMO1 header)");
   }
@@ -190,17 +221,23 @@ std::shared_ptr<EvaluationMemo> EvaluationMemo::Open(const std::string& path,
   std::size_t at = kHeaderBytes;
   std::string key;
   std::vector<GoalValue> values;
-  while (at < bytes.size() && Parse(bytes, at, key, values)) {
+  ParseResult r = ParseResult::kRecord;
+  while (at < bytes.size() && (r = Parse(bytes, at, key, values)) == ParseResult::kRecord) {
     m.records.emplace(std::move(key), std::move(values));
     ++m.loaded;
   }
-  if (at < bytes.size()) {
+  if (r == ParseResult::kCorrupt) {  // not a cut-short write: keep the file as it is
+    m.Fail(
+        fmt::format("corrupt record at byte {} of {} (its checksum or sizes are wrong); move "
+                    "the file aside to start afresh",
+                    at, bytes.size()));
+  }
+  if (at < bytes.size()) {  // the last record was cut short: drop it, append after the rest
     m.dropped_bytes = static_cast<long>(bytes.size() - at);
+    std::error_code ec;
     std::filesystem::resize_file(path, at, ec);
     if (ec) m.Fail(fmt::format("cannot truncate its cut-short tail: {}", ec.message()));
   }
-  m.file = std::fopen(path.c_str(), "ab");
-  if (m.file == nullptr) m.Fail(fmt::format("cannot append: {}", std::strerror(errno)));
   return memo;
 }
 
@@ -210,6 +247,7 @@ std::vector<GoalValue> EvaluationMemo::Lookup(
   bool verify = false;
   {
     std::lock_guard<std::mutex> lock(m.mutex);
+    if (m.failure) std::rethrow_exception(m.failure);
     const auto it = m.records.find(key);
     if (it != m.records.end()) {
       if (m.verified[Kind(key)]) {
@@ -221,9 +259,10 @@ std::vector<GoalValue> EvaluationMemo::Lookup(
   }
   std::vector<GoalValue> values = compute();
   std::lock_guard<std::mutex> lock(m.mutex);
+  if (m.failure) std::rethrow_exception(m.failure);
   if (verify) {
     if (!SameBits(values, m.records.at(key))) {
-      m.Fail(
+      m.FailSticky(
           "a recorded evaluation differs from this build's (written by another build, "
           "compiler or machine, or for another plant): delete the file to start afresh");
     }
@@ -232,15 +271,20 @@ std::vector<GoalValue> EvaluationMemo::Lookup(
     return values;
   }
   ++m.computed;
-  if (!m.records.emplace(key, values).second) return values;  // another thread recorded it
-  if (m.file != nullptr) {
-    const std::string record = Serialise(key, values);
+  const auto [it, added] = m.records.emplace(key, std::move(values));
+  if (added && m.file != nullptr) {
+    const std::string record = Serialise(key, it->second);
     if (std::fwrite(record.data(), 1, record.size(), m.file) != record.size() ||
         std::fflush(m.file) != 0) {
-      m.Fail(fmt::format("cannot append: {}", std::strerror(errno)));
+      m.FailSticky(fmt::format("cannot append: {}", std::strerror(errno)));
     }
   }
-  return values;
+  return it->second;  // another thread's values where it recorded the key first
+}
+
+void EvaluationMemo::ThrowIfFailed() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (impl_->failure) std::rethrow_exception(impl_->failure);
 }
 
 const std::string& EvaluationMemo::path() const { return impl_->path; }

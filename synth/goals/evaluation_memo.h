@@ -19,9 +19,12 @@
 //   [u32 n][n key bytes][u32 m] m x {f64 value, f64 frequency, i64 rows, i64 cols,
 //   rows * cols f64 of dK (column-major)} [u64 FNV-1a of the bytes before it]
 //
-// Each record is appended and flushed when its evaluation returns, so a killed run loses at most
-// the evaluation it was computing. A record cut short (the kill came during its write) or whose
-// checksum fails ends the file: Open truncates the file there and appends after it.
+// Each record is appended and flushed (not synced) when its evaluation returns, so a killed run
+// loses at most the evaluations its threads were computing. A record cut short by a kill (the
+// bytes end before it does) ends the file: Open truncates the file there and appends after it.
+// A complete record that fails its checksum, or whose sizes make no sense, is corruption, not a
+// kill: Open refuses the file and leaves it as it is. Open locks the file (flock) for the
+// memo's lifetime: a second run on the same file is refused while the first one runs.
 //
 // Guard against a stale file: the first recorded value of each kind of evaluation (MemoKey's
 // kind: grid values, with and without gradients, exact values, abscissae) that a run replays is
@@ -32,7 +35,14 @@
 // that the check does not meet is not detected.
 //
 // Thread-safe: evaluations on several threads look up and record concurrently (a key computed
-// by two threads at once is recorded once; both get the same values).
+// by two threads at once is recorded once, and both get the recorded values). A failure (a
+// stale record, an append that fails) is sticky: every later Lookup and ThrowIfFailed rethrows
+// it, so that a failure inside an inner solver's callback, which the solver catches, still ends
+// the run.
+//
+// One memo serves one problem: the keys hold neither the plant nor the goal's weights (the
+// fingerprint stands for them), so a memo shared by two plants or two goals of the same id
+// would mix their values.
 
 #include <Eigen/Dense>
 #include <cstdint>
@@ -74,14 +84,18 @@ class EvaluationMemo {
   EvaluationMemo& operator=(const EvaluationMemo&) = delete;
 
   // The memo of `path`: its records when the file exists (a cut-short tail is truncated), else
-  // a new file with its header. Throws EvaluationMemoError naming the file when it cannot be
-  // read or written, is not a memo file, or was written for another fingerprint.
+  // a new file with its header (also when the file is empty). Throws EvaluationMemoError naming
+  // the file when it cannot be read, written or locked (in use by another run), is not a memo
+  // file, holds a corrupt record, or was written for another fingerprint.
   static std::shared_ptr<EvaluationMemo> Open(const std::string& path, std::uint64_t fingerprint);
 
   // The recorded values of `key`, or compute() recorded under it (see the guard above for the
   // first replayed value of each kind).
   std::vector<GoalValue> Lookup(const std::string& key,
                                 const std::function<std::vector<GoalValue>()>& compute);
+
+  // Rethrows the memo's first failure, if any (see "Thread-safe" above).
+  void ThrowIfFailed() const;
 
   const std::string& path() const;  // empty in memory
   long loaded() const;              // records read from the file by Open

@@ -34,7 +34,9 @@ struct GoalPlant {
   int nw = 0;  // exogenous inputs (first nw inputs of P)
   int nz = 0;  // goal outputs (first nz outputs of P)
   // Optional: the goals on this plant and its spectral abscissa record their evaluations here
-  // and replay recorded ones (evaluation_memo.h); copies of the plant share it. Null: none.
+  // and replay recorded ones (evaluation_memo.h); copies of the plant share it. One memo per
+  // problem: its keys do not name the plant, so a copy whose P changes must not keep it.
+  // Null: none.
   std::shared_ptr<EvaluationMemo> memo;
 
   int nu() const { return P.nu() - nw; }

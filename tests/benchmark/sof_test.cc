@@ -161,13 +161,16 @@ TEST(SolveSof, FirstOrderPlantReachesTheAnalyticOptimum) {
 // A checkpoint (SofOptions::checkpoint): a run that records its evaluations gives the bytes of a
 // run without one; a second run on the file replays every evaluation and computes none; a run
 // on a file cut partway through (a kill) replays the recorded part and computes the rest, with
-// the same bytes again (K, norm, evaluation count); another plant's file is refused. HE1 has
-// 2 x 1 gains and restarts, AC2 6 x 3 random starts on two threads.
+// the same bytes again (K, norm, evaluation count), on another thread count too; another
+// plant's file is refused. HE1 has 2 x 1 gains and restarts, AC2 6 x 3 random starts.
 TEST(SolveSof, CheckpointResumesToTheBytesOfOneRun) {
   for (const char* name : {"HE1", "AC2"}) {
     const LftPlant plant = Plant(name);
     SofOptions options;
     options.threads = 2;
+    // Every run with progress lines (the phase-1 line evaluates one more abscissa, a replay of
+    // a key the run has): the same lookups in each.
+    options.progress = [](const std::string&) {};
     const SofResult plain = SolveSof(plant, options);
     const std::string path = ::testing::TempDir() + "/sof_checkpoint_" + name + ".bin";
     std::remove(path.c_str());
@@ -185,9 +188,15 @@ TEST(SolveSof, CheckpointResumesToTheBytesOfOneRun) {
     same(replay, "replay");
     EXPECT_EQ(replay.computed, 0) << name;
     EXPECT_EQ(replay.replayed, first.computed + first.replayed) << name;
-    // Killed partway: the file cut inside a record at about 40 % of its length.
+    // Killed partway: the file cut inside a record at about 40 % of its length, resumed on
+    // another thread count.
     std::filesystem::resize_file(path, std::filesystem::file_size(path) * 2 / 5 + 3);
-    const SofResult resumed = SolveSof(plant, options);
+    SofOptions resume = options;
+    resume.threads = 1;
+    std::string lines;
+    resume.progress = [&lines](const std::string& l) { lines += l + "\n"; };
+    const SofResult resumed = SolveSof(plant, resume);
+    EXPECT_NE(lines.find("bytes of a cut-short record dropped"), std::string::npos) << lines;
     same(resumed, "resumed");
     EXPECT_GT(resumed.replayed, 0) << name;
     EXPECT_GT(resumed.computed, 0) << name;

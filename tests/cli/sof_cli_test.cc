@@ -198,8 +198,9 @@ TEST(SofCli, TimeLimitStopsTheSparseSearchAndIsReported) {
 TEST(SofCli, CheckpointReplaysTheRunAndRefusesBadUse) {
   const std::string memo = ::testing::TempDir() + "/sof_cli_checkpoint.bin";
   std::remove(memo.c_str());
+  // One thread: the first record is the first evaluation replayed (its kind's check).
   const std::string run =
-      kExe + " sof --plants " + kPlants + " --json --quiet --checkpoint " + memo;
+      kExe + " sof --plants " + kPlants + " --json --quiet --threads 1 --checkpoint " + memo;
   const auto first = ftc::testing::RunCommand(run + " --plant HE1");
   ASSERT_EQ(first.status, 0) << first.err;
   const auto second = ftc::testing::RunCommand(run + " --plant HE1");

@@ -4,10 +4,12 @@
 // gives the bytes it gives without one.
 #include "synth/goals/evaluation_memo.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -134,7 +136,7 @@ TEST(EvaluationMemo, CutShortOrCorruptTailEndsTheFileAndIsTruncated) {
   const auto three = std::filesystem::file_size(::testing::TempDir() + "/memo_tail_ref.bin");
   ASSERT_GT(three, two);
   // A kill during the third record's write: every cut point inside it.
-  for (auto cut = two + 1; cut < three; cut += 7) {
+  for (auto cut = two + 1; cut < three; ++cut) {
     std::filesystem::copy_file(::testing::TempDir() + "/memo_tail_ref.bin", path,
                                std::filesystem::copy_options::overwrite_existing);
     std::filesystem::resize_file(path, cut);
@@ -146,8 +148,8 @@ TEST(EvaluationMemo, CutShortOrCorruptTailEndsTheFileAndIsTruncated) {
     memo.reset();
     EXPECT_EQ(EvaluationMemo::Open(path, 42)->loaded(), 3) << cut;
   }
-  // A flipped byte in the second record's values: its checksum fails, and the file ends after
-  // the first record.
+  // A flipped byte inside the second record's key: a complete record that fails its checksum
+  // is corruption, not a kill, and the file is refused and left as it is.
   std::filesystem::copy_file(::testing::TempDir() + "/memo_tail_ref.bin", path,
                              std::filesystem::copy_options::overwrite_existing);
   Record(TempPath("memo_tail_one.bin"), 1);
@@ -157,9 +159,32 @@ TEST(EvaluationMemo, CutShortOrCorruptTailEndsTheFileAndIsTruncated) {
     f.seekp(static_cast<std::streamoff>(one + 40));
     f.put('\x5a');
   }
+  EXPECT_THROW(
+      {
+        try {
+          EvaluationMemo::Open(path, 42);
+        } catch (const EvaluationMemoError& e) {
+          EXPECT_NE(std::string(e.what()).find(fmt::format("corrupt record at byte {}", one)),
+                    std::string::npos)
+              << e.what();
+          throw;
+        }
+      },
+      EvaluationMemoError);
+  EXPECT_EQ(std::filesystem::file_size(path), three);
+  // A value count far beyond the file's bytes (a record cut inside its values' count field is
+  // read with garbage after it): a cut-short tail, dropped, not an allocation of 4e9 values.
+  std::filesystem::copy_file(::testing::TempDir() + "/memo_tail_one.bin", path,
+                             std::filesystem::copy_options::overwrite_existing);
+  {
+    std::ofstream f(path, std::ios::binary | std::ios::app);
+    const std::uint32_t n = 3, m = 0xffffffffu;
+    f.write(reinterpret_cast<const char*>(&n), 4).write("abc", 3);
+    f.write(reinterpret_cast<const char*>(&m), 4).write("12345678", 8);
+  }
   auto memo = EvaluationMemo::Open(path, 42);
   EXPECT_EQ(memo->loaded(), 1);
-  EXPECT_EQ(std::filesystem::file_size(path), one);
+  EXPECT_EQ(memo->dropped_bytes(), 19);
   memo.reset();
   for (const char* f : {"memo_tail.bin", "memo_tail_ref.bin", "memo_tail_one.bin"}) {
     std::remove((::testing::TempDir() + "/" + f).c_str());
@@ -184,7 +209,18 @@ TEST(EvaluationMemo, RefusesAnotherFingerprintAForeignFileAndAStaleRecord) {
   const std::string other = TempPath("memo_foreign.bin");
   std::ofstream(other) << "plant: hexa\n";
   ExpectOpenFails(other, 42, "not an evaluation memo");
-  ExpectOpenFails(::testing::TempDir() + "/no_such_dir/memo.bin", 42, "cannot create");
+  ExpectOpenFails(::testing::TempDir() + "/no_such_dir/memo.bin", 42, "cannot open");
+  // An empty file (a kill before the header was written) is a new memo.
+  const std::string empty = TempPath("memo_empty.bin");
+  std::ofstream(empty).close();
+  EXPECT_EQ(EvaluationMemo::Open(empty, 42)->loaded(), 0);
+  EXPECT_EQ(EvaluationMemo::Open(empty, 42)->loaded(), 0);  // and has its header now
+  std::remove(empty.c_str());
+  // In use: a second memo on the same file while the first is open.
+  {
+    auto first = EvaluationMemo::Open(path, 42);
+    ExpectOpenFails(path, 42, "in use by another run");
+  }
   // The file was written by a build whose value of key 0 differs: refused at the first replay,
   // before the recorded value is used.
   auto memo = EvaluationMemo::Open(path, 42);
@@ -199,6 +235,12 @@ TEST(EvaluationMemo, RefusesAnotherFingerprintAForeignFileAndAStaleRecord) {
     EXPECT_NE(std::string(e.what()).find("differs from this build's"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
   }
+  // Sticky: an inner solver that caught the failure in its callback goes on evaluating; every
+  // later lookup, of any key, and ThrowIfFailed rethrow it.
+  EXPECT_THROW(memo->Lookup(KeyOf(1), [] { return ValuesOf(1); }), EvaluationMemoError);
+  EXPECT_THROW(memo->Lookup(KeyOf(9), [] { return ValuesOf(1); }), EvaluationMemoError);
+  EXPECT_THROW(memo->ThrowIfFailed(), EvaluationMemoError);
+  memo.reset();
   std::remove(path.c_str());
   std::remove(other.c_str());
 }
