@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -158,6 +161,40 @@ TEST(SolveSof, FirstOrderPlantReachesTheAnalyticOptimum) {
   EXPECT_NEAR(r.K(0, 0), -0.25, 1e-3);  // the optimum is flat: |dK| ~ sqrt(dnorm)
 }
 
+// Changes the value of the first record of `kind` in the memo file at `path` by one ulp and
+// makes its checksum match (the format of synth/goals/evaluation_memo.h): a record as a build
+// whose arithmetic differs would have written it. False when there is no such record.
+bool TamperFirstRecordOfKind(const std::string& path, char kind) {
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  auto read = [&bytes](std::size_t at, auto v) {
+    std::memcpy(&v, bytes.data() + at, sizeof(v));
+    return v;
+  };
+  std::size_t at = 16;  // "FTCMEMO1" and the fingerprint
+  while (at < bytes.size()) {
+    const std::size_t key_at = at + 4;
+    const std::size_t count_at = key_at + read(at, std::uint32_t{});
+    std::size_t end = count_at + 4;
+    for (std::uint32_t k = 0; k < read(count_at, std::uint32_t{}); ++k) {
+      end += 32 + 8 * static_cast<std::size_t>(read(end + 16, std::int64_t{}) *
+                                               read(end + 24, std::int64_t{}));
+    }
+    if (bytes[key_at] == kind) {
+      const std::size_t value_at = count_at + 4;
+      const double v = std::nextafter(read(value_at, double{}), 1e300);
+      std::memcpy(bytes.data() + value_at, &v, 8);
+      const std::uint64_t checksum = goals::Fnv1a(bytes.data() + at, end - at);
+      std::memcpy(bytes.data() + end, &checksum, 8);
+      f.seekp(0);
+      f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+      return true;
+    }
+    at = end + 8;
+  }
+  return false;
+}
+
 // A checkpoint (SofOptions::checkpoint): a run that records its evaluations gives the bytes of a
 // run without one; a second run on the file replays every evaluation and computes none; a run
 // on a file cut partway through (a kill) replays the recorded part and computes the rest, with
@@ -201,6 +238,10 @@ TEST(SolveSof, CheckpointResumesToTheBytesOfOneRun) {
     EXPECT_GT(resumed.replayed, 0) << name;
     EXPECT_GT(resumed.computed, 0) << name;
     EXPECT_EQ(resumed.replayed + resumed.computed, replay.replayed) << name;
+    // A stale record of grid values with gradients (the epigraph's kind; its first replay is
+    // the inner solver's starting point): the run ends with the memo's error.
+    ASSERT_TRUE(TamperFirstRecordOfKind(path, 'P')) << name;
+    EXPECT_THROW(SolveSof(plant, options), goals::EvaluationMemoError) << name;
     // The file is of this plant, not of another one (nor of this plant's order-1 augmentation).
     SofOptions other = options;
     other.order = 1;
