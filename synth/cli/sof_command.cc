@@ -135,13 +135,9 @@ class ReferenceTable {
   double reference_seconds_ = 0.0, seconds_ = 0.0;
 };
 
-// A failure of the --checkpoint file as a bad input: the option, the file and the reason
-// (without the memo's own "evaluation memo FILE: ").
+// A failure of the --checkpoint file as a bad input: the option, the file and the reason.
 io::InputError CheckpointError(const std::string& path, const goals::EvaluationMemoError& e) {
-  std::string what = e.what();
-  const std::string prefix = "evaluation memo " + path + ": ";
-  if (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
-  return io::InputError(kCommandLine, 0, "--checkpoint", path, what);
+  return io::InputError(kCommandLine, 0, "--checkpoint", path, e.reason());
 }
 
 }  // namespace

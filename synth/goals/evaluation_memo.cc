@@ -165,9 +165,7 @@ struct EvaluationMemo::Impl {
   ~Impl() {
     if (file != nullptr) std::fclose(file);  // also releases the lock
   }
-  [[noreturn]] void Fail(const std::string& what) const {
-    throw EvaluationMemoError(fmt::format("evaluation memo {}: {}", path, what));
-  }
+  [[noreturn]] void Fail(const std::string& what) const { throw EvaluationMemoError(path, what); }
   // Fail, remembering the failure (call with `mutex` held).
   [[noreturn]] void FailSticky(const std::string& what) {
     try {

@@ -72,7 +72,13 @@ std::string MemoKey(char kind, const std::string& context, const Eigen::MatrixXd
 // stale record. The message names the file.
 class EvaluationMemoError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  // what(): "evaluation memo PATH: REASON".
+  EvaluationMemoError(const std::string& path, const std::string& reason)
+      : std::runtime_error("evaluation memo " + path + ": " + reason), reason_(reason) {}
+  const std::string& reason() const { return reason_; }  // without the file
+
+ private:
+  std::string reason_;
 };
 
 class EvaluationMemo {
