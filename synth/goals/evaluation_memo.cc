@@ -156,6 +156,10 @@ struct EvaluationMemo::Impl {
   std::unordered_map<std::string, std::vector<GoalValue>> records;
   // Per kind (a key's first byte): its first replayed value was recomputed and matched.
   std::array<bool, 256> verified{};
+  // Per kind: the key of the file's first record of that kind (a key in `records`, whose nodes
+  // do not move), until its replay has been recomputed and matched; null after, or when the
+  // file holds none of that kind.
+  std::array<const std::string*, 256> first_of_file{};
   long loaded = 0, dropped_bytes = 0;
   std::atomic<long> replayed{0}, computed{0};
   // The first failure, rethrown by every later Lookup and by ThrowIfFailed: a failure inside
@@ -221,7 +225,10 @@ std::shared_ptr<EvaluationMemo> EvaluationMemo::Open(const std::string& path,
   std::vector<GoalValue> values;
   ParseResult r = ParseResult::kRecord;
   while (at < bytes.size() && (r = Parse(bytes, at, key, values)) == ParseResult::kRecord) {
-    m.records.emplace(std::move(key), std::move(values));
+    const auto [it, added] = m.records.emplace(std::move(key), std::move(values));
+    if (added && m.first_of_file[Kind(it->first)] == nullptr) {
+      m.first_of_file[Kind(it->first)] = &it->first;
+    }
     ++m.loaded;
   }
   if (r == ParseResult::kCorrupt) {  // not a cut-short write: keep the file as it is
@@ -248,7 +255,7 @@ std::vector<GoalValue> EvaluationMemo::Lookup(
     if (m.failure) std::rethrow_exception(m.failure);
     const auto it = m.records.find(key);
     if (it != m.records.end()) {
-      if (m.verified[Kind(key)]) {
+      if (m.verified[Kind(key)] && m.first_of_file[Kind(key)] != &it->first) {
         ++m.replayed;
         return it->second;
       }
@@ -265,6 +272,8 @@ std::vector<GoalValue> EvaluationMemo::Lookup(
           "compiler or machine, or for another plant): delete the file to start afresh");
     }
     m.verified[Kind(key)] = true;
+    const auto it = m.records.find(key);
+    if (m.first_of_file[Kind(key)] == &it->first) m.first_of_file[Kind(key)] = nullptr;
     ++m.replayed;
     return values;
   }

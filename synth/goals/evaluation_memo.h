@@ -26,13 +26,16 @@
 // kill: Open refuses the file and leaves it as it is. Open locks the file (flock) for the
 // memo's lifetime: a second run on the same file is refused while the first one runs.
 //
-// Guard against a stale file: the first recorded value of each kind of evaluation (MemoKey's
-// kind: grid values, with and without gradients, exact values, abscissae) that a run replays is
-// also recomputed, and it must equal the record bit for bit (value, frequency and dK), or
-// Lookup throws EvaluationMemoError naming the file. A file written by a build whose arithmetic
-// differs (a change of code, compiler or machine), or for a plant that the fingerprint does not
-// distinguish, is refused before it steers the run; a build that differs only in evaluations
-// that the check does not meet is not detected.
+// Guard against a stale file: two recorded values of each kind of evaluation (MemoKey's kind:
+// grid values, with and without gradients, exact values, abscissae) are also recomputed when a
+// run replays them, and each must equal its record bit for bit (value, frequency and dK), or
+// Lookup throws EvaluationMemoError naming the file: the first one that the run replays (so
+// that a stale file is refused before it steers the run) and the first one of the file (so
+// that which record is checked does not depend on how the threads of a run interleave: a run
+// that meets that key checks it, on any thread count). A file written by a build whose
+// arithmetic differs (a change of code, compiler or machine), or for a plant that the
+// fingerprint does not distinguish, is refused; a build that differs only in evaluations that
+// the check does not meet is not detected.
 //
 // Thread-safe: evaluations on several threads look up and record concurrently (a key computed
 // by two threads at once is recorded once, and both get the recorded values). A failure (a
@@ -96,7 +99,7 @@ class EvaluationMemo {
   static std::shared_ptr<EvaluationMemo> Open(const std::string& path, std::uint64_t fingerprint);
 
   // The recorded values of `key`, or compute() recorded under it (see the guard above for the
-  // first replayed value of each kind).
+  // two checked values of each kind).
   std::vector<GoalValue> Lookup(const std::string& key,
                                 const std::function<std::vector<GoalValue>()>& compute);
 

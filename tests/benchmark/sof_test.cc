@@ -238,8 +238,9 @@ TEST(SolveSof, CheckpointResumesToTheBytesOfOneRun) {
     EXPECT_GT(resumed.replayed, 0) << name;
     EXPECT_GT(resumed.computed, 0) << name;
     EXPECT_EQ(resumed.replayed + resumed.computed, replay.replayed) << name;
-    // A stale record of grid values with gradients (the epigraph's kind; its first replay is
-    // the inner solver's starting point): the run ends with the memo's error.
+    // A stale record of grid values with gradients (the epigraph's kind), the file's first one
+    // of that kind, which a run checks whichever record its threads replay first: the run ends
+    // with the memo's error.
     ASSERT_TRUE(TamperFirstRecordOfKind(path, 'P')) << name;
     EXPECT_THROW(SolveSof(plant, options), goals::EvaluationMemoError) << name;
     // The file is of this plant, not of another one (nor of this plant's order-1 augmentation).

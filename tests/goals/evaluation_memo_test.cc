@@ -202,6 +202,44 @@ void ExpectOpenFails(const std::string& path, std::uint64_t fingerprint, const s
   }
 }
 
+// The file's first record of each kind is checked too, whichever record a run replays first
+// (threads interleave their lookups): replayed last, key 0 is recomputed, and a stale key 0 is
+// refused there.
+TEST(EvaluationMemo, TheFilesFirstRecordIsCheckedInAnyReplayOrder) {
+  const std::string path = TempPath("memo_order.bin");
+  Record(path, 4);
+  {
+    auto memo = EvaluationMemo::Open(path, 42);
+    int calls = 0;
+    for (int i = 3; i >= 0; --i) {
+      memo->Lookup(KeyOf(i), [&calls, i] {
+        ++calls;
+        return ValuesOf(i);
+      });
+    }
+    EXPECT_EQ(calls, 2);  // key 3 (the first replayed) and key 0 (the file's first)
+    EXPECT_EQ(memo->replayed(), 4);
+    EXPECT_EQ(memo->computed(), 0);
+    // Checked once: a second replay of key 0 does not recompute.
+    memo->Lookup(KeyOf(0), [&calls] {
+      ++calls;
+      return ValuesOf(0);
+    });
+    EXPECT_EQ(calls, 2);
+  }
+  auto memo = EvaluationMemo::Open(path, 42);
+  for (int i = 3; i >= 1; --i) memo->Lookup(KeyOf(i), [i] { return ValuesOf(i); });
+  EXPECT_THROW(memo->Lookup(KeyOf(0),
+                            [] {
+                              std::vector<GoalValue> v = ValuesOf(0);
+                              v[0].value = std::nextafter(v[0].value, 1.0);  // one ulp
+                              return v;
+                            }),
+               EvaluationMemoError);
+  memo.reset();
+  std::remove(path.c_str());
+}
+
 TEST(EvaluationMemo, RefusesAnotherFingerprintAForeignFileAndAStaleRecord) {
   const std::string path = TempPath("memo_refuse.bin");
   Record(path, 2);
