@@ -47,7 +47,7 @@ SparseLftPlant HeatPlant(int n) {
   return p;
 }
 
-SparseLftPlant HeatPlantWithOscillator(int n, double re, double im) {
+SparseLftPlant HeatPlantWithOscillator(int n, double re, double im, double drive) {
   const SparseLftPlant h = HeatPlant(n);
   const int m = n + 2;
   auto grow = [](const Eigen::SparseMatrix<double>& M, int rows, int cols,
@@ -66,7 +66,7 @@ SparseLftPlant HeatPlantWithOscillator(int n, double re, double im) {
   p.name = "HEATOSC" + std::to_string(n);
   p.A = grow(h.A, m, m, {{n, n, re}, {n, n + 1, im}, {n + 1, n, -im}, {n + 1, n + 1, re}});
   p.B1 = grow(h.B1, m, m, {{n, n, 1.0}, {n + 1, n + 1, 1.0}});
-  p.B2 = grow(h.B2, m, 2, {{n, 0, 1.0}});
+  p.B2 = grow(h.B2, m, 2, {{n, 0, drive}});
   p.C1 = grow(Eigen::SparseMatrix<double>(h.C1.topRows(n)), m + 2, m,
               {{n, n, 1.0}, {n + 1, n + 1, 1.0}});
   p.C2 = grow(h.C2, 2, m, {{0, n, 1.0}});

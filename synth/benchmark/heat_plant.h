@@ -21,10 +21,13 @@ namespace ftc::benchmark {
 SparseLftPlant HeatPlant(int n);  // n >= 12 (std::invalid_argument otherwise)
 
 // HeatPlant(n) with two more states, an oscillator x' = [re im; -im re] x of eigenvalues
-// re +- j im, driven by actuator 0 (B2 entry 1 on its first state) and read by sensor 0 (C2 entry
-// 1 on it), w and z again of the size of the state. With re > 0 and im large (say 0.5 and 60)
-// the pair is unstable and far from every eigenvalue of the stencil: Arnoldi near a real shift
-// does not see it.
-SparseLftPlant HeatPlantWithOscillator(int n, double re, double im);
+// re +- j im, driven by actuator 0 (B2 entry `drive` on its first state) and read by sensor 0
+// (C2 entry 1 on it), w and z again of the size of the state. With re > 0 and im large (say 0.5
+// and 60) the pair is unstable and far from every eigenvalue of the stencil: Arnoldi near a
+// real shift does not see it. Under u = K y the oscillator's block gains drive K_00 on its
+// first diagonal entry, so its eigenvalues move to about re + drive K_00 / 2: with drive < 0 a
+// stable pair (re < 0) becomes unstable under the negative K_00 that the stencil's unstable
+// eigenvalue asks for.
+SparseLftPlant HeatPlantWithOscillator(int n, double re, double im, double drive = 1.0);
 
 }  // namespace ftc::benchmark

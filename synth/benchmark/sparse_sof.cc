@@ -11,9 +11,14 @@
 #include <mutex>
 #include <random>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "synth/benchmark/sof.h"
+#include "synth/goals/goal_plant.h"
+#include "synth/goals/pole_goal.h"
+#include "synth/lti/poles.h"
 #include "synth/lti/sparse_frequency_response.h"
 #include "synth/lti/umfpack_lu.h"
 #include "synth/parallel/parallel_for.h"
@@ -141,6 +146,28 @@ class NyquistCount {
     const double zr = std::round(z);
     if (std::abs(z - zr) > 0.25) return -1;
     return static_cast<int>(zr);
+  }
+
+  // Samples around a lightly damped eigenvalue a + jb of A (b > 0, |a| < (step - 1) b, the
+  // log grid's relative spacing): T22 has a resonance of width about |a| at w = b, which the
+  // log grid steps over, so that the chord test below sees neither its phase swing nor a
+  // closed-loop eigenvalue near it (a stable pair at -0.05 +- 60j, made unstable by the gain,
+  // counted Z = 0). Samples at b and b +- |a| 2^k while |a| 2^k < (step - 1) b: around b the
+  // spacing is then about the distance to b, on which scale d is smooth and the chord test
+  // holds. |a| is taken as at least 1e-6 b (at most about 40 samples per eigenvalue). The
+  // number of samples added.
+  int ResolveResonance(std::complex<double> lambda) {
+    const double b = std::abs(lambda.imag());
+    const double spacing = (step_ - 1.0) * b;
+    const double a = std::max(std::abs(lambda.real()), 1e-6 * b);
+    if (!(b > 0.0) || !(a < spacing)) return 0;
+    const std::size_t had = samples_.size();
+    Sample(b);
+    for (double h = a; h < spacing; h *= 2.0) {
+      Sample(b - h);
+      Sample(b + h);
+    }
+    return static_cast<int>(samples_.size() - had);
   }
 
   int open_unstable() const { return open_unstable_; }
@@ -299,10 +326,56 @@ class Start {
     return nyquist_.Count(Unvec(x, nu_, ny_)) == 0;
   }
 
-  Eigen::VectorXd Stabilise(Eigen::VectorXd x) {
+  // Phase 1's fallback objective (header, "phase 1"): the rightmost eigenvalue of the dense
+  // A + B2 K C2 and its gradient (goals::ClosedLoopSpectralAbscissa: Re of
+  // (w^H B2)^T (C2 v)^T / (w^H v) for the right and left eigenvectors v, w), which no distance
+  // from a shift blinds. The dense matrices are formed at the first call (plants of at most
+  // dense_stabilise_max_states states). DenseAbscissa counts one objective evaluation,
+  // DenseAbscissaValue none.
+  ValueAt DenseAbscissaValue(const Eigen::VectorXd& x) {
+    if (!dense_) {
+      dense_ = std::make_unique<goals::GoalPlant>(
+          lti::StateSpace(Eigen::MatrixXd(plant_.A), b2_, c2_, Eigen::MatrixXd::Zero(ny_, nu_)), 0,
+          0);
+    }
+    const goals::SpectralAbscissaValue a =
+        goals::ClosedLoopSpectralAbscissa(*dense_, Unvec(x, nu_, ny_), true);
+    return {a.value, Vec(a.dK)};
+  }
+  ValueAt DenseAbscissa(const Eigen::VectorXd& x) {
+    ++evaluations_;
+    return DenseAbscissaValue(x);
+  }
+
+  // Phase 1 from x0 (header): `run` from x0, then while the result is not stable up to
+  // stabilise_retries runs from K + s N(0, I), s = start_scale max(1, |K|_inf), keeping a
+  // stable result or else the lowest `value`; no retry once stop() holds. The kept K and its
+  // value.
+  template <class Run, class Value, class Stop>
+  std::pair<Eigen::VectorXd, double> WithRetries(const Eigen::VectorXd& x0, Run run, Value value,
+                                                 Stop stop) {
+    Eigen::VectorXd x = run(x0);
+    double a = value(x);
+    std::mt19937_64 rng(o_.seed * 1000003u + static_cast<std::uint64_t>(index_));
+    std::normal_distribution<double> normal(0.0, 1.0);
+    for (int retry = 0; retry < o_.stabilise_retries && !Stable(x) && !stop(); ++retry) {
+      const double s = o_.start_scale * std::max(1.0, x.cwiseAbs().maxCoeff());
+      Eigen::VectorXd y = x;
+      for (Eigen::Index i = 0; i < y.size(); ++i) y[i] += s * normal(rng);
+      y = run(y);
+      const double ay = value(y);
+      if (Stable(y) || ay < a) {
+        a = ay;
+        x = y;
+      }
+    }
+    return {x, a};
+  }
+
+  Eigen::VectorXd Stabilise(const Eigen::VectorXd& x0) {
     const auto t0 = std::chrono::steady_clock::now();
-    const double a0 = AbscissaValue(x);
-    if (!(a0 > target_) && Stable(x)) return x;
+    const double a0 = AbscissaValue(x0);
+    if (!(a0 > target_) && Stable(x0)) return x0;
     auto bfgs = [&](const Eigen::VectorXd& from) {
       Eigen::VectorXd y = Bfgs([&](const Eigen::VectorXd& z) { return Abscissa(z); }, from, target_,
                                o_.stabilise_iterations, 1e-6, 5)
@@ -321,26 +394,47 @@ class Start {
       }
       return y;
     };
-    x = run(x);
-    double a = AbscissaValue(x);
-    std::mt19937_64 rng(o_.seed * 1000003u + static_cast<std::uint64_t>(index_));
-    std::normal_distribution<double> normal(0.0, 1.0);
-    for (int retry = 0; retry < o_.stabilise_retries && !Stable(x); ++retry) {
-      const double s = o_.start_scale * std::max(1.0, x.cwiseAbs().maxCoeff());
-      Eigen::VectorXd y = x;
-      for (Eigen::Index i = 0; i < y.size(); ++i) y[i] += s * normal(rng);
-      y = run(y);
-      const double ay = AbscissaValue(y);
-      if (Stable(y) || ay < a) {
-        a = ay;
-        x = y;
-      }
-    }
+    auto [x, a] = WithRetries(
+        x0, run, [&](const Eigen::VectorXd& z) { return AbscissaValue(z); }, [] { return false; });
+    bool stable = Stable(x);
     Progress(
         fmt::format("stabilise: abscissa {:.6g} -> {:.6g} (target {:.4g}), {}, {} evaluations, "
                     "{:.1f} s",
-                    a0, a, target_, Stable(x) ? "stable (argument principle)" : "NOT stable",
+                    a0, a, target_, stable ? "stable (argument principle)" : "NOT stable",
                     evaluations_, Seconds(t0)));
+    if (stable || plant_.nx() > o_.dense_stabilise_max_states) return x;
+    // The tracked shifts did not lead to a stabilising K: phase 1 again from x0, on the dense
+    // eigenvalues (header, "phase 1").
+    const auto td = std::chrono::steady_clock::now();
+    const int before = evaluations_;
+    dense_phase1_ = true;
+    // BFGS as the dense path's phase 1 (sof.cc): no stall test, dense_stabilise_iterations;
+    // stopped by the time limit (each evaluation is an O(nx^3) eigenvalue problem).
+    const auto time_up = [this] { return TimeUp(); };
+    const auto dense = [&](const Eigen::VectorXd& from) {
+      Eigen::VectorXd y = Bfgs([&](const Eigen::VectorXd& z) { return DenseAbscissa(z); }, from,
+                               target_, o_.dense_stabilise_iterations, 0.0, 0, kInf, 0, {}, time_up)
+                              .x;
+      for (Eigen::Index i = 0; i < y.size(); ++i)
+        y[i] = std::clamp(y[i], -o_.gain_bound, o_.gain_bound);
+      return y;
+    };
+    std::tie(x, a) = WithRetries(
+        x0, dense, [&](const Eigen::VectorXd& z) { return DenseAbscissaValue(z).value; }, time_up);
+    stable = Stable(x);
+    if (TimeUp()) {
+      time_limit_reached_ = true;
+      Progress(fmt::format(
+          "time limit of {:.6g} s reached in phase 1 on the dense eigenvalues: it stops at the "
+          "lowest abscissa found",
+          o_.time_limit_seconds));
+    }
+    Progress(fmt::format(
+        "the tracked shifts did not stabilise: phase 1 again on the dense "
+        "eigenvalues ({} states): abscissa {:.6g} -> {:.6g} (target {:.4g}), {}, {} "
+        "evaluations, {:.1f} s",
+        plant_.nx(), DenseAbscissaValue(x0).value, a, target_,
+        stable ? "stable (argument principle)" : "NOT stable", evaluations_ - before, Seconds(td)));
     return x;
   }
 
@@ -599,7 +693,21 @@ class Start {
   }
 
   const Eigen::VectorXd& x() const { return x_; }
-  std::complex<double> abscissa_eigenvalue() const { return Rightmost(x_, false).value; }
+  // alpha(K)'s eigenvalue at the kept K: by the tracked shifts, or the dense rightmost
+  // eigenvalue where phase 1 fell back on the dense eigenvalues (the tracked shifts may not see
+  // it).
+  std::complex<double> abscissa_eigenvalue() {
+    if (!dense_phase1_) return Rightmost(x_, false).value;
+    const Eigen::VectorXcd p = lti::Poles(dense_->P.A + b2_ * Unvec(x_, nu_, ny_) * c2_);
+    Eigen::Index best = 0;
+    for (Eigen::Index i = 1; i < p.size(); ++i) {
+      if (p[i].real() > p[best].real() ||
+          (p[i].real() == p[best].real() && p[i].imag() > p[best].imag())) {
+        best = i;
+      }
+    }
+    return p[best];
+  }
   double value() const { return value_; }
   bool stable() const { return stable_; }
   bool time_limit_reached() const { return time_limit_reached_; }
@@ -632,6 +740,10 @@ class Start {
   const Eigen::MatrixXd b2_, c2_;
   const double sigma_;
   std::vector<std::unique_ptr<lti::SparseLowRankEigs>> tracked_;  // the real shift sigma first
+  // Phase 1's fallback (DenseAbscissa): A, B2, C2 as dense matrices, formed at its first call;
+  // dense_phase1_: the fallback ran.
+  std::unique_ptr<goals::GoalPlant> dense_;
+  bool dense_phase1_ = false;
   NyquistCount nyquist_;
   double target_;
   int index_;
@@ -673,18 +785,23 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
   const auto tn = std::chrono::steady_clock::now();
   const Eigen::MatrixXd b2(plant.B2), c2(plant.C2), zero = Eigen::MatrixXd::Zero(nu, ny);
   double smallest = kInf;
+  // Every eigenvalue of A that Arnoldi saw (near 0 and in the scan), for the argument
+  // principle's samples around lightly damped ones (NyquistCount::ResolveResonance).
+  std::vector<std::complex<double>> seen;
   {
     const lti::SparseLowRankEigs open(plant.A, b2, c2, 0.0, options.eigs);
     const lti::RightmostEigen e = open.Rightmost(zero, false);
     out.open_loop_abscissa = e.value.real();
     for (const auto& l : e.nearest) smallest = std::min(smallest, std::abs(l));
+    seen = e.nearest;
   }
   std::vector<std::complex<double>> open_shifts;  // the scan's shifts off the real shift
   for (const lti::ShiftedEigenvalue& f : lti::ScanRightEigenvalues(
-           plant.A, b2, c2, zero, 0.0, lti::SpectralRadiusBound(plant.A, b2, c2, zero), 0.0,
+           plant.A, b2, c2, zero, 0.0, lti::SpectralRadiusBound(plant.A, b2, c2, zero), -kInf,
            options.eigs, options.scan_per_decade)) {
-    out.open_loop_abscissa = std::max(out.open_loop_abscissa, f.value.real());
+    seen.push_back(f.value);
     if (f.value.real() > 0.0) {
+      out.open_loop_abscissa = std::max(out.open_loop_abscissa, f.value.real());
       out.open_loop_unstable += f.value.imag() != 0.0 ? 2 : 1;
       // Each shift once (one shift may see several eigenvalues), the real shift sigma besides.
       if (f.shift.imag() != 0.0 &&
@@ -706,18 +823,23 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
   }
   const bool deep = plant.nx() <= options.deep_max_states;
   const SparseSearchDepth& depth = deep ? options.deep : options.shallow;
-  const NyquistCount nyquist(plant, out.open_loop_unstable,
-                             1e-3 * std::max(std::min(smallest, 1.0), 1e-12),
-                             10.0 * std::max(a1, 1.0), options.nyquist_points_per_decade);
+  NyquistCount nyquist(plant, out.open_loop_unstable,
+                       1e-3 * std::max(std::min(smallest, 1.0), 1e-12), 10.0 * std::max(a1, 1.0),
+                       options.nyquist_points_per_decade);
+  int resonances = 0;
+  for (const std::complex<double>& l : seen) resonances += nyquist.ResolveResonance(l) > 0;
   out.factorizations += nyquist.factorizations();
   progress(fmt::format(
       "{}: {} states, {} nonzeros; open loop: abscissa {:.6g}, {} eigenvalue(s) "
-      "in the right half-plane; shift {:.6g}{}; {} argument-principle samples, "
+      "in the right half-plane; shift {:.6g}{}; {} argument-principle samples{}, "
       "{:.1f} s; {} search: up to {} rounds, {} frequencies{}",
       plant.name, plant.nx(), plant.nonzeros(), a0, out.open_loop_unstable, out.shift,
       open_shifts.empty() ? "" : fmt::format(" and {} off the real axis", open_shifts.size()),
-      nyquist.samples(), Seconds(tn), deep ? "deep" : "shallow", depth.outer_rounds + 1,
-      depth.max_frequencies, depth.epigraph.max_evaluations > 0 ? ", epigraph step" : ""));
+      nyquist.samples(),
+      resonances == 0 ? ""
+                      : fmt::format(" (around {} lightly damped eigenvalue(s) of A)", resonances),
+      Seconds(tn), deep ? "deep" : "shallow", depth.outer_rounds + 1, depth.max_frequencies,
+      depth.epigraph.max_evaluations > 0 ? ", epigraph step" : ""));
 
   const std::vector<Eigen::VectorXd> starts = SofStartPoints(
       n, options.random_starts, options.start_scale, options.gain_bound, options.seed);

@@ -33,8 +33,13 @@
 //            eigenvalues in Re s > 0, with P the open-loop count above. The phase is sampled on
 //            a log grid (nyquist_points_per_decade) and bisected wherever two consecutive values
 //            of d are not within half their modulus of each other; past |A|_2 + 2 |K| |C2| |B2|
-//            the tail is bounded (|K T22| <= 1/2). A numerical test, not a proof: a winding
-//            between two samples that pass the chord test is not seen. The test is "stable" for
+//            the tail is bounded (|K T22| <= 1/2). Around every lightly damped eigenvalue
+//            a + jb of A that Arnoldi saw at K = 0 (near 0 and in the open-loop scan;
+//            |a| < 0.26 b, the grid's relative spacing) the grid gets samples at b and
+//            b +- |a| 2^k: T22 has a resonance of width about |a| there, which the log grid
+//            steps over (a stable pair at -0.05 +- 60j, made unstable by the gain, was counted
+//            Z = 0). A numerical test, not a proof: a winding between two samples that pass the
+//            chord test is not seen, nor a resonance of an eigenvalue that Arnoldi missed. The test is "stable" for
 //            Z = 0 and |K_ij| <= gain_bound. It decides +inf in f below and the reported
 //            stability above the dense certificate's threshold.
 //   starts:  start 0 is K = 0; starts 1..random_starts have K_ij = start_scale N(0, 1), drawn in
@@ -49,6 +54,17 @@
 //            max_tracked_shifts scans per run). While the result is not stable, up to
 //            stabilise_retries more such runs from K + s N(0, I), s = start_scale
 //            max(1, |K|_inf), a generator seeded with (seed, start).
+//            Fallback: where these runs end with a K that is not stable and the plant has at
+//            most dense_stabilise_max_states states, phase 1 runs again from the start point,
+//            with the same retries, on the dense abscissa: the rightmost eigenvalue of the
+//            dense A + B2 K C2 (goals::ClosedLoopSpectralAbscissa, an O(nx^3) eigenvalue
+//            problem per evaluation), which sees every eigenvalue. Why: BFGS on the tracked
+//            eigenvalues can follow a direction that pushes them left while eigenvalues far
+//            from every shift move right; the scan runs only once alpha <= target, and each
+//            scan may find yet another far eigenvalue (a generated plant of 144 states, three
+//            unstable eigenvalues: K driven to the gain bound, a pair at 58.8 +- 166j unseen;
+//            the dense abscissa finds a stabilising K, docs/decisions.md). A run that the
+//            tracked phase 1 stabilises never meets the fallback: its bytes do not change.
 //   phase 2: nonsmooth BFGS on f(K) = max_{w in Omega} sigma_max(T_zw(K, jw)) (+inf where
 //            K is not stable, above, or some w of Omega is a closed-loop pole), gradient
 //            d sigma / dK at the maximising frequency (SparseLftPlant::SigmaGradient, two
@@ -84,8 +100,10 @@
 //            since the call: checked before each round and each BFGS iteration; a round
 //            stopped by it skips its epigraph step, and its sweep still decides whether its
 //            point is kept (not swept again where the round did not move). The limit is one
-//            budget per call: starts that wait for a thread get what is left of it. The open
-//            loop, phase 1 and the first sweep of phase 2 always run
+//            budget per call: starts that wait for a thread get what is left of it. Phase 1's
+//            fallback on dense eigenvalues stops at the limit too (checked before each of its
+//            retries and each BFGS iteration). The open loop, the rest of phase 1 and the first
+//            sweep of phase 2 always run
 //            (a stabilising K is the first goal), and so do the choice and the final norm
 //            below (at 4,489 states one sweep takes about 10 s). Below the limit the result
 //            does not depend on it (the bytes of K are the same for every limit not reached).
@@ -155,6 +173,11 @@ struct SparseSofOptions {
   // (lti::ScanRightEigenvalues: shifts per decade) and the most shifts a start tracks.
   int scan_per_decade = 4;
   int max_tracked_shifts = 6;
+  // Phase 1's fallback on dense eigenvalues (header, "phase 1"), for plants of at most this
+  // many states (0: never), with BFGS runs of at most this many iterations and no stall test
+  // (as the dense path's phase 1, sof.cc).
+  int dense_stabilise_max_states = 600;
+  int dense_stabilise_iterations = 300;
   // Phase 2: BFGS stops after bfgs_stall steps that each lower f by at most bfgs_tolerance
   // (relative), with one restart from H = I (tuner::Bfgs).
   int bfgs_iterations = 200;
@@ -203,12 +226,14 @@ struct SparseSofResult {
   bool certified = false;
   // Stability: by the dense certificate where it ran, else by the argument principle (Z = 0).
   bool stable = false;
-  std::complex<double> abscissa_eigenvalue;  // alpha(K)'s eigenvalue (Arnoldi, tracked shifts)
-  double open_loop_abscissa = 0.0;           // a0
-  int open_loop_unstable = 0;                // P: eigenvalues of A in Re > 0 found by the scan
-  int closed_loop_unstable = -1;             // Z by the argument principle (-1: not decided)
-  double shift = 0.0;                        // sigma
-  double objective = 0.0;                    // the best start's max(f on Omega, last sweep)
+  // alpha(K)'s eigenvalue: Arnoldi near the tracked shifts, or the dense rightmost eigenvalue
+  // where the best start's phase 1 fell back on the dense eigenvalues.
+  std::complex<double> abscissa_eigenvalue;
+  double open_loop_abscissa = 0.0;  // a0
+  int open_loop_unstable = 0;       // P: eigenvalues of A in Re > 0 found by the scan
+  int closed_loop_unstable = -1;    // Z by the argument principle (-1: not decided)
+  double shift = 0.0;               // sigma
+  double objective = 0.0;           // the best start's max(f on Omega, last sweep)
   int best_start = 0;
   bool time_limit_reached = false;  // time_limit_seconds stopped phase 2 of some start
   int evaluations = 0;              // objective evaluations (phases 1 and 2) over all starts

@@ -75,6 +75,57 @@ TEST(SparseSof, FarUnstablePairIsCountedAndStabilised) {
   EXPECT_NEAR(s.norm, h.norm, 1e-6 * h.norm);
 }
 
+// Phase 1's fallback on dense eigenvalues (sparse_sof.h, "phase 1"): a stable oscillator
+// -0.05 +- 60j that the negative K_00 asked for by the stencil's unstable eigenvalue drives
+// unstable (heat_plant.h, drive -1). With one tracked shift (max_tracked_shifts = 1, so the scan
+// can add none) Arnoldi near the real shift never sees the pair: the tracked phase 1 ends with
+// a K that is not stable, and without the fallback (dense_stabilise_max_states = 0) so does the
+// run, while the argument principle counts the unstable eigenvalues that dense eigenvalues
+// show. With the fallback, the same run ends stable by dense eigenvalues, its reported abscissa
+// the dense one (1e-8) and its norm the dense exact norm (1e-6); with a time limit that has
+// passed, the fallback stops and the run says so.
+TEST(SparseSof, DenseFallbackStabilisesWhatTheTrackedShiftsCannotSee) {
+  const SparseLftPlant p = HeatPlantWithOscillator(30, -0.05, 60.0, -1.0);
+  const Eigen::VectorXcd open = lti::Poles(Eigen::MatrixXd(p.A));
+  ASSERT_EQ((open.real().array() > 0.0).count(), 1);  // the stencil's +0.199 only
+  SparseSofOptions so;
+  so.random_starts = 1;
+  so.threads = 1;
+  so.max_tracked_shifts = 1;
+  so.deep.outer_rounds = 1;
+  std::string lines;
+  so.progress = [&lines](const std::string& l) { lines += l + "\n"; };
+  SparseSofOptions blind = so;
+  blind.dense_stabilise_max_states = 0;
+  const SparseSofResult b = SolveSparseSof(p, blind);
+  EXPECT_EQ(b.open_loop_unstable, 1);
+  EXPECT_FALSE(b.stable);
+  // The argument principle counts the unstable pair near the open loop's resonance at 60
+  // (sparse_sof.h, "stable": the samples around lightly damped eigenvalues of A).
+  const Eigen::VectorXcd closed =
+      lti::Poles(Eigen::MatrixXd(p.A) + Eigen::MatrixXd(p.B2) * b.K * Eigen::MatrixXd(p.C2));
+  EXPECT_EQ(b.closed_loop_unstable, (closed.real().array() > 0.0).count()) << closed;
+  EXPECT_EQ(lines.find("dense eigenvalues"), std::string::npos) << lines;
+  lines.clear();
+  const SparseSofResult s = SolveSparseSof(p, so);
+  ASSERT_TRUE(s.stable) << lines;
+  EXPECT_NE(lines.find("phase 1 again on the dense eigenvalues (32 states)"), std::string::npos)
+      << lines;
+  EXPECT_EQ(s.closed_loop_unstable, 0);
+  EXPECT_LT(DenseAbscissa(p, s.K), 0.0);
+  EXPECT_NEAR(s.abscissa_eigenvalue.real(), DenseAbscissa(p, s.K), 1e-8);
+  const lti::HinfNormResult h = lti::HinfNorm(p.ToDense().CloseLoop(s.K));
+  EXPECT_NEAR(s.norm, h.norm, 1e-6 * h.norm);
+  // The fallback stops at the time limit (here passed before it starts): the run reports it.
+  SparseSofOptions late = so;
+  late.time_limit_seconds = 1e-9;
+  lines.clear();
+  const SparseSofResult t = SolveSparseSof(p, late);
+  EXPECT_FALSE(t.stable);
+  EXPECT_TRUE(t.time_limit_reached);
+  EXPECT_NE(lines.find("reached in phase 1 on the dense eigenvalues"), std::string::npos) << lines;
+}
+
 TEST(SparseSof, EveryStartEndsStableByDenseEigenvalues) {
   // Property: from several seeds (random starts of scale 3, most of them unstable), the
   // returned gain's closed loop is stable by a dense eigenvalue computation.
