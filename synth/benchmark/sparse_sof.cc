@@ -882,8 +882,16 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
     NyquistCount check(nyquist);
     out.closed_loop_unstable = check.Count(out.K);
   }
+  // The final norm also samples the closed loop's lightly damped eigenvalues that the scan of
+  // lti::ScanRightEigenvalues at K sees (header, "result").
   const auto tf = std::chrono::steady_clock::now();
-  out.hinf = lti::SparseHinfNorm(plant.CloseLoop(out.K), options.final_norm);
+  lti::SparseHinfNormOptions final_norm = options.final_norm;
+  for (const lti::ShiftedEigenvalue& f : lti::ScanRightEigenvalues(
+           plant.A, b2, c2, out.K, 0.0, lti::SpectralRadiusBound(plant.A, b2, c2, out.K), -kInf,
+           options.eigs, options.scan_per_decade, 0, false)) {
+    final_norm.resonances.push_back(f.value);
+  }
+  out.hinf = lti::SparseHinfNorm(plant.CloseLoop(out.K), final_norm);
   out.factorizations += out.hinf.evaluations;
   out.certified = out.hinf.certified;
   out.stable = out.hinf.stability_checked ? out.hinf.stable : out.closed_loop_unstable == 0;

@@ -111,7 +111,12 @@
 //            on ties); its K gets lti::SparseHinfNorm with `final_norm` options: certified by
 //            the dense Hamiltonian (which also decides stability) up to
 //            final_norm.certify_max_states states, above that a sampled value, a lower bound on
-//            sup_w sigma_max that is attained at peak_frequency.
+//            sup_w sigma_max that is attained at peak_frequency. Its samples include the
+//            resonances (SparseHinfNormOptions::resonances) of the eigenvalues of A + B2 K C2
+//            that lti::ScanRightEigenvalues at K sees (shifts 0 and j w_k up the imaginary
+//            axis): a lightly damped closed-loop pole's peak, narrower than the grid's spacing,
+//            is then sampled where the scan found the pole (on HF2D9, 3,481 states, the scan
+//            took the final step from 5 to 22 s, beside another job).
 // Starts run on `threads` threads, each independent; the choice reads them in index order, so
 // the bytes of K do not depend on the thread count (unless the time limit stops some start).
 

@@ -210,7 +210,7 @@ int CountWithConjugates(const std::vector<ShiftedEigenvalue>& found) {
 std::vector<ShiftedEigenvalue> ScanRightEigenvalues(
     const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& L, const Eigen::MatrixXd& R,
     const Eigen::MatrixXd& K, double sigma, double radius, double threshold,
-    const SparseEigsOptions& options, int per_decade, int stop_after) {
+    const SparseEigsOptions& options, int per_decade, int stop_after, bool real_line) {
   if (per_decade < 1 || !std::isfinite(sigma) || !(radius >= 0.0) || !std::isfinite(radius)) {
     throw std::invalid_argument("ScanRightEigenvalues: bad shift, radius or per_decade");
   }
@@ -247,7 +247,7 @@ std::vector<ShiftedEigenvalue> ScanRightEigenvalues(
     const double w = base * std::pow(10.0, static_cast<double>(k) / per_decade);
     if (w > radius) break;
     visit(std::complex<double>(sigma, w));
-    if (!done()) visit(std::complex<double>(sigma + w, 0.0));
+    if (real_line && !done()) visit(std::complex<double>(sigma + w, 0.0));
   }
   return found;
 }

@@ -130,11 +130,13 @@ struct ShiftedEigenvalue {
 // 1e-6 max(1, |lambda|, |shift|), are one; |Im| below 1e-8 of that scale is real), in the
 // order found; the scan stops once the found values, each complex one counted with its
 // conjugate, reach stop_after (0: scan every shift). A shift that is an eigenvalue
-// (EvaluatedAtPole) is skipped.
+// (EvaluatedAtPole) is skipped. real_line false: the shifts sigma + j w_k only (eigenvalues
+// near the line through sigma, e.g. the imaginary axis for sigma = 0).
 std::vector<ShiftedEigenvalue> ScanRightEigenvalues(
     const Eigen::SparseMatrix<double>& A, const Eigen::MatrixXd& L, const Eigen::MatrixXd& R,
     const Eigen::MatrixXd& K, double sigma, double radius, double threshold,
-    const SparseEigsOptions& options, int per_decade = 4, int stop_after = 0);
+    const SparseEigsOptions& options, int per_decade = 4, int stop_after = 0,
+    bool real_line = true);
 
 // Each complex value counted with its conjugate.
 int CountWithConjugates(const std::vector<ShiftedEigenvalue>& found);

@@ -92,6 +92,20 @@ SparseHinfNormResult SparseHinfNorm(const SparseLowRankSystem& sys,
     log_w[static_cast<std::size_t>(k)] = log_high - (n - k) * h;
     value[static_cast<std::size_t>(k)] = f(std::pow(10.0, log_w[static_cast<std::size_t>(k)]));
   }
+  // The caller's eigenvalues a + jb whose resonance, of width about |a| at w = b, is narrower
+  // than the grid spacing (4 |a| < (10^h - 1) b): sampled at b (header, step 1).
+  struct Resonance {
+    double w, width, value;
+  };
+  std::vector<Resonance> resonances;
+  for (const std::complex<double>& l : options.resonances) {
+    const double b = std::abs(l.imag()), a = std::abs(l.real());
+    if (!(b > 0.0) || !std::isfinite(b) || !(4.0 * a < (std::pow(10.0, h) - 1.0) * b)) continue;
+    const double width = std::max(a, 1e-9 * b);
+    bool repeat = false;
+    for (const Resonance& r : resonances) repeat = repeat || std::abs(r.w - b) <= 0.5 * r.width;
+    if (!repeat) resonances.push_back({b, width, f(b)});
+  }
 
   if (std::isfinite(result.norm)) {
     // Step 2: golden section around the best local maxima of the grid (DC, below the grid's
@@ -108,12 +122,11 @@ SparseHinfNormResult SparseHinfNorm(const SparseLowRankSystem& sys,
     });
     if (static_cast<int>(peaks.size()) > options.refine_peaks) peaks.resize(options.refine_peaks);
     constexpr double kGolden = 0.6180339887498949;  // (sqrt(5) - 1) / 2
-    for (int k : peaks) {
-      double a = log_w[static_cast<std::size_t>(k)] - h, b = log_w[static_cast<std::size_t>(k)] + h;
+    // Golden section over log w in [a, b] from the peak (w0, v0); the largest value evaluated.
+    auto refine = [&](double a, double b, double w0, double v0) {
       double c = b - kGolden * (b - a), d = a + kGolden * (b - a);
       double fc = f(std::pow(10.0, c)), fd = f(std::pow(10.0, d));
-      SparseHinfNormResult::Peak peak{std::pow(10.0, log_w[static_cast<std::size_t>(k)]),
-                                      value[static_cast<std::size_t>(k)]};
+      SparseHinfNormResult::Peak peak{w0, v0};
       auto keep = [&](double lw, double v) {
         if (v > peak.value) peak = {std::pow(10.0, lw), v};
       };
@@ -137,7 +150,16 @@ SparseHinfNormResult SparseHinfNorm(const SparseLowRankSystem& sys,
         keep(d, fd);
         if (!std::isfinite(fc) || !std::isfinite(fd)) break;
       }
-      result.local_peaks.push_back(peak);
+      return peak;
+    };
+    for (int k : peaks) {
+      const double lw = log_w[static_cast<std::size_t>(k)];
+      result.local_peaks.push_back(
+          refine(lw - h, lw + h, std::pow(10.0, lw), value[static_cast<std::size_t>(k)]));
+    }
+    for (const Resonance& r : resonances) {
+      result.local_peaks.push_back(
+          refine(std::log10(r.w - 4.0 * r.width), std::log10(r.w + 4.0 * r.width), r.w, r.value));
     }
     std::stable_sort(result.local_peaks.begin(), result.local_peaks.end(),
                      [](const auto& a, const auto& b) { return a.value > b.value; });

@@ -11,11 +11,17 @@
 //      points per decade over [w_high 10^-decades, w_high], w_high = 10 |A_cl|_1 (the 1-norm
 //      bounds every eigenvalue of A_cl, so the grid reaches a decade past the fastest pole),
 //      and sigma_max(D_cl), the limit as w -> infinity.
+//      Besides, w = b for every eigenvalue a + jb of A_cl in `resonances` (the caller's: a
+//      lightly damped pole gives a peak of width about |a| at w = b, which the grid steps over
+//      unless it lands on it) whose width is below the grid's spacing, 4 |a| < (10^h - 1) b,
+//      h = 1 / points_per_decade (|a| taken as at least 1e-9 b; one sample per peak: a value
+//      within half a width of another's is the same).
 //   2. Local refinement: golden-section search for a maximum of sigma_max(G(jw)) over
 //      log w in [w_{k-1}, w_{k+1}] around each of the refine_peaks best local grid maxima
 //      (J. Kiefer, "Sequential minimax search for a maximum", Proc. AMS 4 (1953) 502-506),
-//      until the bracket is narrower than refine_tolerance in log w, each evaluation warm-started
-//      from the previous right singular vector.
+//      and over [b - 4 |a|, b + 4 |a|] around each resonance of step 1, until the bracket is
+//      narrower than refine_tolerance in log w, each evaluation warm-started from the previous
+//      right singular vector.
 //   The result `norm` is the largest value evaluated, attained at `peak_frequency`: a true lower
 //   bound on sup_w sigma_max(G(jw)) (each value is itself a lower bound, see the Lanczos
 //   residual in sparse_frequency_response.h). Sampling can miss a peak narrower than the grid
@@ -34,6 +40,7 @@
 // refine_peaks >= 0, refine_tolerance > 0 (std::invalid_argument otherwise). When some grid
 // frequency is a pole of A or A_cl (a singular LU), the norm is +infinity.
 
+#include <complex>
 #include <limits>
 #include <vector>
 
@@ -52,6 +59,9 @@ struct SparseHinfNormOptions {
   int certify_max_states = 600;
   // Relative tolerance of the dense certificate (HinfNormOptions::relative_tolerance).
   double certify_tolerance = 1e-10;
+  // Eigenvalues of A_cl near the imaginary axis, each sampled and refined (header, steps 1
+  // and 2); empty: the grid alone.
+  std::vector<std::complex<double>> resonances;
   SparseResponseOptions response;
 };
 
@@ -70,8 +80,8 @@ struct SparseHinfNormResult {
   // Stability of A_cl, decided only by the certificate.
   bool stability_checked = false;
   bool stable = false;
-  // The refined local maxima of step 2 (at most refine_peaks, largest first): each the
-  // largest value evaluated in its golden-section bracket and where.
+  // The refined local maxima of step 2 (at most refine_peaks, and one per resonance sampled,
+  // largest first): each the largest value evaluated in its golden-section bracket and where.
   struct Peak {
     double frequency = 0.0;
     double value = 0.0;

@@ -126,6 +126,32 @@ TEST(SparseSof, DenseFallbackStabilisesWhatTheTrackedShiftsCannotSee) {
   EXPECT_NE(lines.find("reached in phase 1 on the dense eigenvalues"), std::string::npos) << lines;
 }
 
+// The final norm samples the closed loop's lightly damped poles that the scan at K sees
+// (sparse_sof.h, "result"): a stable oscillator -1e-4 +- 60j in w and z that no actuator drives
+// (drive 0, so no gain moves it), whose peak (about 1 / 2e-4 = 5000, width about 1e-4) the log
+// grid steps over. Without the dense certificate (certify_max_states = 0) and without the
+// refinement of the grid's local maxima (refine_peaks = 0, which would find this lone peak
+// from its tails; the lti tests have one that it misses), the sampled value of the returned
+// loop is the dense exact norm (1e-6), still a lower bound.
+TEST(SparseSof, FinalNormSamplesTheLightlyDampedPolesThatTheScanSees) {
+  const SparseLftPlant p = HeatPlantWithOscillator(30, -1e-4, 60.0, 0.0);
+  SparseSofOptions so;
+  so.random_starts = 0;
+  so.threads = 1;
+  so.deep.outer_rounds = 1;
+  so.final_norm.certify_max_states = 0;
+  so.final_norm.refine_peaks = 0;
+  const SparseSofResult s = SolveSparseSof(p, so);
+  ASSERT_TRUE(s.stable);
+  EXPECT_FALSE(s.certified);
+  EXPECT_LT(DenseAbscissa(p, s.K), 0.0);
+  const lti::HinfNormResult h = lti::HinfNorm(p.ToDense().CloseLoop(s.K));
+  ASSERT_GT(h.norm, 1000.0);  // the oscillator's peak is the norm
+  EXPECT_NEAR(h.peak_frequency, 60.0, 0.5);
+  EXPECT_NEAR(s.norm, h.norm, 1e-6 * h.norm);
+  EXPECT_LE(s.norm, h.norm * (1.0 + 1e-9));
+}
+
 TEST(SparseSof, EveryStartEndsStableByDenseEigenvalues) {
   // Property: from several seeds (random starts of scale 3, most of them unstable), the
   // returned gain's closed loop is stable by a dense eigenvalue computation.

@@ -157,6 +157,60 @@ TEST(SparseHinfNorm, WithoutCertificateIsAnUncertifiedLowerBound) {
   EXPECT_NEAR(fr.MaxSingularValue(r.peak_frequency), r.norm, kSigmaRel * r.norm);
 }
 
+// Four well damped pairs -0.5 +- j b (b = 20, 40, 80, 100, residue 1: peaks of about 1 whose
+// tails lift the grid values near them) and one lightly damped pair -1e-4 +- 60j of residue
+// 0.01 (a peak of 0.01 / 2e-4 = 50 and of width about 1e-4, but only about 0.01 / 15 a grid
+// step away), beside a random stable part, no update (r = 0). The grid's best local maxima,
+// which step 2 refines, are the wide peaks: the grid alone misses the narrow one. With the
+// pair in `resonances` the sampled norm is the dense exact norm (kNormRel), also from a pair
+// that the caller got slightly wrong (1e-6 off, and the conjugate).
+TEST(SparseHinfNorm, ResonancesOfTheCallerCatchAPeakNarrowerThanTheGrid) {
+  const SparseLowRankSystem base = RandomSystem(30, 2, 2, 0, 0.1, 11u);
+  const double a[] = {0.5, 0.5, 1e-4, 0.5, 0.5}, b[] = {20.0, 40.0, 60.0, 80.0, 100.0},
+               r[] = {1.0, 1.0, 0.01, 1.0, 1.0};
+  const int n = 40;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n), B = Eigen::MatrixXd::Zero(n, 2),
+                  C = Eigen::MatrixXd::Zero(2, n);
+  A.topLeftCorner(30, 30) = Eigen::MatrixXd(base.A);
+  B.topRows(30) = Eigen::MatrixXd(base.B);
+  C.leftCols(30) = Eigen::MatrixXd(base.C);
+  for (int k = 0; k < 5; ++k) {
+    const int i = 30 + 2 * k;
+    A.block(i, i, 2, 2) << -a[k], b[k], -b[k], -a[k];
+    B(i, 0) = std::sqrt(r[k]);
+    C(1, i + 1) = std::sqrt(r[k]);
+  }
+  SparseLowRankSystem sys;
+  sys.A = A.sparseView(0.0, 0.0);
+  sys.B = B.sparseView(0.0, 0.0);
+  sys.C = C.sparseView(0.0, 0.0);
+  sys.D = base.D;
+  sys.L = Eigen::MatrixXd::Zero(n, 0);
+  sys.P = Eigen::MatrixXd::Zero(0, n);
+  sys.R = Eigen::MatrixXd::Zero(2, 0);
+  sys.Q = Eigen::MatrixXd::Zero(0, 2);
+  const HinfNormResult exact = HinfNorm(sys.ToDense());
+  ASSERT_TRUE(exact.stable);
+  ASSERT_NEAR(exact.peak_frequency, 60.0, 0.01);
+  SparseHinfNormOptions o;
+  o.certify_max_states = 0;
+  const SparseHinfNormResult grid = SparseHinfNorm(sys, o);
+  EXPECT_LT(grid.norm, 0.5 * exact.norm);  // the grid missed it
+  for (const std::complex<double> pair :
+       {std::complex<double>(-1e-4, 60.0), std::complex<double>(-1e-4, -60.0 * (1 + 1e-6))}) {
+    o.resonances = {pair};
+    const SparseHinfNormResult s = SparseHinfNorm(sys, o);
+    EXPECT_NEAR(s.norm, exact.norm, kNormRel * exact.norm) << pair;
+    EXPECT_LE(s.norm, exact.norm * (1.0 + 1e-9)) << pair;  // still a lower bound
+    EXPECT_NEAR(s.peak_frequency, exact.peak_frequency, 1e-6 * 60.0) << pair;
+    ASSERT_FALSE(s.local_peaks.empty());
+    EXPECT_EQ(s.local_peaks.front().value, s.norm) << pair;
+  }
+  // A well damped eigenvalue (wider than the grid's spacing) adds no sample.
+  o.resonances = {std::complex<double>(-20.0, 40.0)};
+  EXPECT_EQ(SparseHinfNorm(sys, o).evaluations, grid.evaluations);
+}
+
 TEST(SparseHinfNorm, UnstableClosedLoopIsInfiniteWhenCertified) {
   SparseLowRankSystem sys = RandomSystem(30, 20, 20, 2, 0.1, 10u);
   sys.A = sys.A + 0.5 * Eigen::MatrixXd::Identity(30, 30).sparseView(0.0, 0.0);  // abscissa +0.3
