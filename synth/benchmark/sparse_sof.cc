@@ -695,18 +695,11 @@ class Start {
   const Eigen::VectorXd& x() const { return x_; }
   // alpha(K)'s eigenvalue at the kept K: by the tracked shifts, or the dense rightmost
   // eigenvalue where phase 1 fell back on the dense eigenvalues (the tracked shifts may not see
-  // it).
-  std::complex<double> abscissa_eigenvalue() {
+  // it): the last of lti::Poles' order (ascending real part, then imaginary part).
+  std::complex<double> abscissa_eigenvalue() const {
     if (!dense_phase1_) return Rightmost(x_, false).value;
     const Eigen::VectorXcd p = lti::Poles(dense_->P.A + b2_ * Unvec(x_, nu_, ny_) * c2_);
-    Eigen::Index best = 0;
-    for (Eigen::Index i = 1; i < p.size(); ++i) {
-      if (p[i].real() > p[best].real() ||
-          (p[i].real() == p[best].real() && p[i].imag() > p[best].imag())) {
-        best = i;
-      }
-    }
-    return p[best];
+    return p[p.size() - 1];
   }
   double value() const { return value_; }
   bool stable() const { return stable_; }
