@@ -757,7 +757,6 @@ class Start {
 
 SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (options.random_starts < 0) throw std::invalid_argument("SolveSparseSof: random_starts < 0");
   if (!(options.time_limit_seconds > 0.0)) {
     throw std::invalid_argument("SolveSparseSof: time_limit_seconds must be > 0 (inf: no limit)");
   }
@@ -816,6 +815,9 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
   }
   const bool deep = plant.nx() <= options.deep_max_states;
   const SparseSearchDepth& depth = deep ? options.deep : options.shallow;
+  const int random_starts =
+      options.random_starts >= 0 ? options.random_starts : depth.random_starts;
+  if (random_starts < 0) throw std::invalid_argument("SolveSparseSof: random_starts < 0");
   NyquistCount nyquist(plant, out.open_loop_unstable,
                        1e-3 * std::max(std::min(smallest, 1.0), 1e-12), 10.0 * std::max(a1, 1.0),
                        options.nyquist_points_per_decade);
@@ -825,17 +827,17 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
   progress(fmt::format(
       "{}: {} states, {} nonzeros; open loop: abscissa {:.6g}, {} eigenvalue(s) "
       "in the right half-plane; shift {:.6g}{}; {} argument-principle samples{}, "
-      "{:.1f} s; {} search: up to {} rounds, {} frequencies{}",
+      "{:.1f} s; {} search: {} starts, up to {} rounds, {} frequencies{}",
       plant.name, plant.nx(), plant.nonzeros(), a0, out.open_loop_unstable, out.shift,
       open_shifts.empty() ? "" : fmt::format(" and {} off the real axis", open_shifts.size()),
       nyquist.samples(),
       resonances == 0 ? ""
                       : fmt::format(" (around {} lightly damped eigenvalue(s) of A)", resonances),
-      Seconds(tn), deep ? "deep" : "shallow", depth.outer_rounds + 1, depth.max_frequencies,
-      depth.epigraph.max_evaluations > 0 ? ", epigraph step" : ""));
+      Seconds(tn), deep ? "deep" : "shallow", random_starts + 1, depth.outer_rounds + 1,
+      depth.max_frequencies, depth.epigraph.max_evaluations > 0 ? ", epigraph step" : ""));
 
-  const std::vector<Eigen::VectorXd> starts = SofStartPoints(
-      n, options.random_starts, options.start_scale, options.gain_bound, options.seed);
+  const std::vector<Eigen::VectorXd> starts =
+      SofStartPoints(n, random_starts, options.start_scale, options.gain_bound, options.seed);
   struct Outcome {
     Eigen::VectorXd x;
     std::complex<double> abscissa;

@@ -43,7 +43,14 @@
 //            Z = 0 and |K_ij| <= gain_bound. It decides +inf in f below and the reported
 //            stability above the dense certificate's threshold.
 //   starts:  start 0 is K = 0; starts 1..random_starts have K_ij = start_scale N(0, 1), drawn in
-//            order from one std::mt19937_64 seeded with `seed` (as SolveSof).
+//            order from one std::mt19937_64 seeded with `seed` (as SolveSof), so that start s
+//            does not depend on how many follow it. By default (random_starts < 0) the depth
+//            decides: 4 random starts up to deep_max_states (the dense path's default, sof.h,
+//            and its start points), 1 above. Why: where phase 2 ends depends on where phase 1
+//            left it, and phase 1 ends in a basin set by the start (a generated plant of 144
+//            states: 96.8 from the first two starts, 32.1 from the fourth, 46.1 from the dense
+//            path's first two; docs/decisions.md); below 600 states a start costs 10-70 s of
+//            CPU, above it 2-5 minutes, and two starts take the large plants' whole budget.
 //   phase 1: where alpha(K) > target = -stabilise_margin max(1, |a0|) or K is not stable,
 //            nonsmooth BFGS on alpha (tuner::Bfgs, Lewis-Overton) until alpha <= target. When
 //            alpha <= target but the argument principle counts Z != 0, Arnoldi is blind to
@@ -148,6 +155,8 @@ namespace ftc::benchmark {
 // (7 rounds): two starts of 13 rounds would not fit the large plants' budget of 10 minutes on
 // two cores. So plants above deep_max_states keep the shallow search.
 struct SparseSearchDepth {
+  // Starts besides K = 0 where SparseSofOptions::random_starts < 0 (header, "starts").
+  int random_starts = 1;
   int outer_rounds = 6;
   int max_frequencies = 12;
   int passes = 1;  // passes of the rounds from the phase-1 gain (header, phase 2)
@@ -157,6 +166,7 @@ struct SparseSearchDepth {
 
   static SparseSearchDepth Deep() {
     SparseSearchDepth d;
+    d.random_starts = 4;
     d.outer_rounds = 12;
     d.max_frequencies = 24;
     d.epigraph.max_evaluations = 400;
@@ -166,7 +176,7 @@ struct SparseSearchDepth {
 };
 
 struct SparseSofOptions {
-  int random_starts = 1;  // besides the start K = 0
+  int random_starts = -1;  // besides the start K = 0; < 0: the depth's (header, "starts")
   std::uint64_t seed = 1;
   int threads = 0;  // 0: std::thread::hardware_concurrency()
   double start_scale = 1.0;

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   sof_cmd->add_flag("--json", sof.json, "Print one JSON list instead of a table");
   sof_cmd->add_option(
       "--starts", sof.random_starts,
-      "Random starts besides K = 0 (default 4 on the dense path, 1 on the sparse one)");
+      "Random starts besides K = 0 (default 4; on the sparse path 1 above 600 states)");
   sof_cmd->add_option("--seed", sof.seed, "Seed of the random starts (default 1)");
   sof_cmd->add_option("--threads", sof.threads, "Threads (default: all cores)");
   sof_cmd->add_option(

@@ -38,7 +38,7 @@ struct SofCommandOptions {
   int order = 0;
   bool json = false;
   bool quiet = false;      // no progress lines on stderr when true
-  int random_starts = -1;  // < 0: the default of benchmark::SofOptions
+  int random_starts = -1;  // < 0: the defaults of benchmark::SofOptions and SparseSofOptions
   long long seed = -1;     // < 0: the default
   int threads = 0;
   std::string solver = "slsqp";

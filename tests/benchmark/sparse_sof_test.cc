@@ -296,6 +296,45 @@ TEST(SparseSof, TimeLimitStopsPhaseTwoAndKeepsTheStabilisingGain) {
   }
 }
 
+// The default number of starts is the depth's (sparse_sof.h, "starts"): K = 0 and 4 random
+// starts up to deep_max_states, K = 0 and 1 above; an explicit random_starts overrides both.
+// With a limit already past when phase 2 starts, each start's outcome is its phase-1 gain and
+// first sweep, which do not depend on how many starts follow (the start points are drawn in
+// order), so the choice over five starts is no higher than over the first two of them.
+TEST(SparseSof, TheDepthSetsTheDefaultNumberOfStarts) {
+  const SparseLftPlant p = HeatPlant(30);
+  auto run = [&](int random_starts, int deep_max_states, std::string* lines) {
+    SparseSofOptions o;
+    o.random_starts = random_starts;
+    o.deep_max_states = deep_max_states;
+    o.threads = 1;
+    o.time_limit_seconds = 1e-9;
+    o.progress = [lines](const std::string& l) { *lines += l + "\n"; };
+    return SolveSparseSof(p, o);
+  };
+  auto starts_run = [](const std::string& lines) {
+    int k = 0;
+    while (lines.find("start " + std::to_string(k) + ": time limit") != std::string::npos) ++k;
+    return k;
+  };
+  std::string deep, shallow, two, two_shallow;
+  const SparseSofResult d = run(-1, 600, &deep);
+  EXPECT_EQ(starts_run(deep), 5) << deep;
+  EXPECT_NE(deep.find("deep search: 5 starts"), std::string::npos) << deep;
+  run(-1, 0, &shallow);
+  EXPECT_EQ(starts_run(shallow), 2) << shallow;
+  EXPECT_NE(shallow.find("shallow search: 2 starts"), std::string::npos) << shallow;
+  const SparseSofResult t = run(1, 600, &two);
+  EXPECT_EQ(starts_run(two), 2) << two;
+  run(3, 0, &two_shallow);
+  EXPECT_EQ(starts_run(two_shallow), 4) << two_shallow;
+  ASSERT_TRUE(d.stable);
+  ASSERT_TRUE(t.stable);
+  EXPECT_LE(d.objective, t.objective);
+  EXPECT_LE(t.best_start, 1);
+  EXPECT_LE(d.best_start, 4);
+}
+
 // The limit inside a round, made deterministic by a clock that ticks one second per reading
 // (SparseSofOptions::clock): reading 1 is the call's start, reading 2 the check before round 0,
 // then one reading before each BFGS iteration of the round. A limit of 2 s stops round 0's BFGS
