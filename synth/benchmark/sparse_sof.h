@@ -49,8 +49,9 @@
 //            and its start points), 1 above. Why: where phase 2 ends depends on where phase 1
 //            left it, and phase 1 ends in a basin set by the start (a generated plant of 144
 //            states: 96.8 from the first two starts, 32.1 from the fourth, 46.1 from the dense
-//            path's first two; docs/decisions.md); below 600 states a start costs 10-70 s of
-//            CPU, above it 2-5 minutes, and two starts take the large plants' whole budget.
+//            path's first two; docs/decisions.md); on the medium HF2D plants (256-541
+//            states) a start costs 10-75 s of CPU, on the large ones 20 s to 5 minutes, and
+//            two starts take HF2D5 (4,489 states) most of its 10 minutes.
 //   phase 1: where alpha(K) > target = -stabilise_margin max(1, |a0|) or K is not stable,
 //            nonsmooth BFGS on alpha (tuner::Bfgs, Lewis-Overton) until alpha <= target. When
 //            alpha <= target but the argument principle counts Z != 0, Arnoldi is blind to
