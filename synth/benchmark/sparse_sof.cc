@@ -419,9 +419,17 @@ class Start {
         y[i] = std::clamp(y[i], -o_.gain_bound, o_.gain_bound);
       return y;
     };
+    const Eigen::VectorXd tracked = x;
     std::tie(x, a) = WithRetries(
         x0, dense, [&](const Eigen::VectorXd& z) { return DenseAbscissaValue(z).value; }, time_up);
     stable = Stable(x);
+    // Where the fallback ends unstable too (the time limit may stop it at x0), the start keeps
+    // the lower dense abscissa of the two results.
+    double tracked_dense = kInf;
+    if (!stable) {
+      tracked_dense = DenseAbscissaValue(tracked).value;
+      if (!(tracked_dense > a)) x = tracked;
+    }
     if (TimeUp()) {
       time_limit_reached_ = true;
       Progress(fmt::format(
@@ -432,9 +440,12 @@ class Start {
     Progress(fmt::format(
         "the tracked shifts did not stabilise: phase 1 again on the dense "
         "eigenvalues ({} states): abscissa {:.6g} -> {:.6g} (target {:.4g}), {}, {} "
-        "evaluations, {:.1f} s",
+        "evaluations, {:.1f} s{}",
         plant_.nx(), DenseAbscissaValue(x0).value, a, target_,
-        stable ? "stable (argument principle)" : "NOT stable", evaluations_ - before, Seconds(td)));
+        stable ? "stable (argument principle)" : "NOT stable", evaluations_ - before, Seconds(td),
+        !stable && !(tracked_dense > a)
+            ? fmt::format("; kept the tracked result (dense abscissa {:.6g})", tracked_dense)
+            : ""));
     return x;
   }
 

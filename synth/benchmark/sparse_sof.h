@@ -71,7 +71,9 @@
 //            from every shift move right; the scan runs only once alpha <= target, and each
 //            scan may find yet another far eigenvalue (a generated plant of 144 states, three
 //            unstable eigenvalues: K driven to the gain bound, a pair at 58.8 +- 166j unseen;
-//            the dense abscissa finds a stabilising K, docs/decisions.md). A run that the
+//            the dense abscissa finds a stabilising K, docs/decisions.md). Where the fallback
+//            ends unstable too (or the time limit stops it at its start point), the start
+//            keeps whichever of the two gains has the lower dense abscissa. A run that the
 //            tracked phase 1 stabilises never meets the fallback: its bytes do not change.
 //   phase 2: nonsmooth BFGS on f(K) = max_{w in Omega} sigma_max(T_zw(K, jw)) (+inf where
 //            K is not stable, above, or some w of Omega is a closed-loop pole), gradient

@@ -126,6 +126,37 @@ TEST(SparseSof, DenseFallbackStabilisesWhatTheTrackedShiftsCannotSee) {
   EXPECT_NE(lines.find("reached in phase 1 on the dense eigenvalues"), std::string::npos) << lines;
 }
 
+// Where the fallback ends unstable as well, the start keeps the lower dense abscissa of the
+// tracked phase 1's gain and the fallback's (sparse_sof.h, "phase 1"). The plant cannot be
+// stabilised: an oscillator 0.1 +- 60j that no actuator drives (drive 0) beside the stencil's
+// +0.199. The tracked phase 1 moves the stencil's eigenvalue left, to a gain whose dense
+// abscissa is the oscillator's 0.1; the fallback, stopped by a limit already past, stays at its
+// start K = 0 (abscissa 0.199). The kept gain is the tracked one, to the bit of the run without
+// the fallback, and the reported abscissa is its dense one (1e-8).
+TEST(SparseSof, AnUnstableFallbackKeepsTheLowerAbscissa) {
+  const SparseLftPlant p = HeatPlantWithOscillator(30, 0.1, 60.0, 0.0);
+  SparseSofOptions so;
+  so.random_starts = 0;
+  so.threads = 1;
+  so.time_limit_seconds = 1e-9;
+  std::string lines;
+  so.progress = [&lines](const std::string& l) { lines += l + "\n"; };
+  SparseSofOptions blind = so;
+  blind.dense_stabilise_max_states = 0;
+  const SparseSofResult b = SolveSparseSof(p, blind);
+  EXPECT_FALSE(b.stable);
+  lines.clear();
+  const SparseSofResult t = SolveSparseSof(p, so);
+  EXPECT_FALSE(t.stable);
+  EXPECT_TRUE(t.time_limit_reached);
+  EXPECT_NE(lines.find("; kept the tracked result (dense abscissa"), std::string::npos) << lines;
+  ASSERT_EQ(t.K.size(), b.K.size());
+  EXPECT_EQ(std::memcmp(t.K.data(), b.K.data(), sizeof(double) * b.K.size()), 0) << t.K;
+  EXPECT_NEAR(DenseAbscissa(p, t.K), 0.1, 1e-6);  // the undriven pair, which no gain moves
+  EXPECT_GT(DenseAbscissa(p, Eigen::MatrixXd::Zero(2, 2)), 0.19);
+  EXPECT_NEAR(t.abscissa_eigenvalue.real(), DenseAbscissa(p, t.K), 1e-8);
+}
+
 // The final norm samples the closed loop's lightly damped poles that the scan at K sees
 // (sparse_sof.h, "result"): a stable oscillator -1e-4 +- 60j in w and z that no actuator drives
 // (drive 0, so no gain moves it), whose peak (about 1 / 2e-4 = 5000, width about 1e-4) the log
