@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -237,7 +238,8 @@ class Start {
   Start(const SparseLftPlant& plant, const SparseSofOptions& options,
         const SparseSearchDepth& depth, double sigma,
         const std::vector<std::complex<double>>& shifts, double target, const NyquistCount& nyquist,
-        int index, double deadline, std::function<void(const std::string&)> progress)
+        int index, double deadline, std::atomic<bool>& some_start_stable,
+        std::function<void(const std::string&)> progress)
       : plant_(plant),
         o_(options),
         depth_(depth),
@@ -248,6 +250,7 @@ class Start {
         target_(target),
         index_(index),
         deadline_(deadline),
+        some_start_stable_(some_start_stable),
         progress_(std::move(progress)),
         nu_(plant.nu()),
         ny_(plant.ny()) {
@@ -376,9 +379,12 @@ class Start {
     const auto t0 = std::chrono::steady_clock::now();
     const double a0 = AbscissaValue(x0);
     if (!(a0 > target_) && Stable(x0)) return x0;
+    // Past the time limit, once another start has a stabilising K, this one stops (header,
+    // "time"): checked before each BFGS iteration, scan and retry.
+    const auto give_up = [this] { return some_start_stable_.load() && TimeUp(); };
     auto bfgs = [&](const Eigen::VectorXd& from) {
       Eigen::VectorXd y = Bfgs([&](const Eigen::VectorXd& z) { return Abscissa(z); }, from, target_,
-                               o_.stabilise_iterations, 1e-6, 5)
+                               o_.stabilise_iterations, 1e-6, 5, kInf, 0, {}, give_up)
                               .x;
       for (Eigen::Index i = 0; i < y.size(); ++i)
         y[i] = std::clamp(y[i], -o_.gain_bound, o_.gain_bound);
@@ -389,19 +395,26 @@ class Start {
     auto run = [&](const Eigen::VectorXd& from) {
       Eigen::VectorXd y = bfgs(from);
       for (int scan = 0; scan < o_.max_tracked_shifts; ++scan) {
-        if (AbscissaValue(y) > target_ || Stable(y) || TrackMissed(y) == 0) break;
+        if (give_up() || AbscissaValue(y) > target_ || Stable(y) || TrackMissed(y) == 0) break;
         y = bfgs(y);
       }
       return y;
     };
     auto [x, a] = WithRetries(
-        x0, run, [&](const Eigen::VectorXd& z) { return AbscissaValue(z); }, [] { return false; });
+        x0, run, [&](const Eigen::VectorXd& z) { return AbscissaValue(z); }, give_up);
     bool stable = Stable(x);
     Progress(
         fmt::format("stabilise: abscissa {:.6g} -> {:.6g} (target {:.4g}), {}, {} evaluations, "
                     "{:.1f} s",
                     a0, a, target_, stable ? "stable (argument principle)" : "NOT stable",
                     evaluations_, Seconds(t0)));
+    if (!stable && give_up()) {
+      time_limit_reached_ = true;
+      Progress(fmt::format(
+          "time limit of {:.6g} s reached in phase 1, and another start is stable: it stops here",
+          o_.time_limit_seconds));
+      return x;
+    }
     if (stable || plant_.nx() > o_.dense_stabilise_max_states) return x;
     // The tracked shifts did not lead to a stabilising K: phase 1 again from x0, on the dense
     // eigenvalues (header, "phase 1").
@@ -683,6 +696,7 @@ class Start {
   void Run(const Eigen::VectorXd& x0) {
     const auto t0 = std::chrono::steady_clock::now();
     x_ = Stabilise(x0);
+    if (Stable(x_)) some_start_stable_ = true;
     if (!Stable(x_)) {
       Progress("not stabilised: no phase 2");
       return;
@@ -752,6 +766,8 @@ class Start {
   double target_;
   int index_;
   double deadline_;  // on ClockSeconds' clock; +inf: no limit
+  // Set by every start whose phase 1 ends stable: past the limit, phase 1 of the others stops.
+  std::atomic<bool>& some_start_stable_;
   std::function<void(const std::string&)> progress_;
   int nu_, ny_;
   lti::SparseResponseOptions response_;
@@ -859,8 +875,10 @@ SparseSofResult SolveSparseSof(const SparseLftPlant& plant, const SparseSofOptio
     long factorizations = 0;
   };
   std::vector<Outcome> outcomes(starts.size());
+  std::atomic<bool> some_start_stable{false};
   parallel::ParallelFor(static_cast<int>(starts.size()), options.threads, [&](int s) {
-    Start st(plant, options, depth, out.shift, open_shifts, target, nyquist, s, deadline, progress);
+    Start st(plant, options, depth, out.shift, open_shifts, target, nyquist, s, deadline,
+             some_start_stable, progress);
     st.Run(starts[static_cast<std::size_t>(s)]);
     Outcome& o = outcomes[static_cast<std::size_t>(s)];
     o.x = st.x();

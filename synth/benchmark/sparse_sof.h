@@ -112,9 +112,12 @@
 //            point is kept (not swept again where the round did not move). The limit is one
 //            budget per call: starts that wait for a thread get what is left of it. Phase 1's
 //            fallback on dense eigenvalues stops at the limit too (checked before each of its
-//            retries and each BFGS iteration). The open loop, the rest of phase 1 and the first
-//            sweep of phase 2 always run
-//            (a stabilising K is the first goal), and so do the choice and the final norm
+//            retries and each BFGS iteration), and so does the rest of phase 1 once some
+//            other start's phase 1 has ended stable (checked before each BFGS iteration, scan
+//            and retry; a generated plant of 3,025 states: start 1 stable after 39 s, start
+//            0's phase 1 still scanning for far eigenvalues 23 minutes later). The open loop,
+//            phase 1 while no start is stable, and the first sweep of phase 2 always run (a
+//            stabilising K is the first goal), and so do the choice and the final norm
 //            below (at 4,489 states one sweep takes about 10 s). Below the limit the result
 //            does not depend on it (the bytes of K are the same for every limit not reached).
 //   result:  the start with the smallest kept sweep among the stable ones (lowest index

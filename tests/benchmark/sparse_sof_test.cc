@@ -278,8 +278,8 @@ TEST(SparseSof, SecondPassKeepsTheLowerSweepOfBoth) {
 }
 
 TEST(SparseSof, TimeLimitStopsPhaseTwoAndKeepsTheStabilisingGain) {
-  // A limit already past when phase 2 starts (1 ns): every start keeps its phase-1 gain and
-  // its first sweep, the result is still stable (dense eigenvalues) with a certified norm, and
+  // A limit already past when phase 2 starts (1 ns): every start that phase 1 stabilises keeps
+  // its phase-1 gain and its first sweep, the result is still stable (dense eigenvalues) with a certified norm, and
   // no lower than the norm the rounds reach without the limit. A limit not reached (1e6 s, and
   // inf) gives the bytes of the default run.
   const SparseLftPlant p = HeatPlant(30);
@@ -294,9 +294,11 @@ TEST(SparseSof, TimeLimitStopsPhaseTwoAndKeepsTheStabilisingGain) {
   tight.progress = [&](const std::string& l) { lines += l + "\n"; };
   const SparseSofResult t = SolveSparseSof(p, tight);
   EXPECT_TRUE(t.time_limit_reached);
-  // Both starts stop before their first round, and no round runs.
-  for (const char* start : {"start 0: time limit of 1e-09 s reached before round 0",
-                            "start 1: time limit of 1e-09 s reached before round 0"}) {
+  // Start 0 stops before its first round, and no round runs. Start 1 (one thread: after
+  // start 0) stops in phase 1, since start 0 is stable (sparse_sof.h, "time").
+  for (const char* start :
+       {"start 0: time limit of 1e-09 s reached before round 0",
+        "start 1: time limit of 1e-09 s reached in phase 1, and another start is stable"}) {
     EXPECT_NE(lines.find(start), std::string::npos) << lines;
   }
   EXPECT_EQ(lines.find(": round "), std::string::npos) << lines;
@@ -329,9 +331,10 @@ TEST(SparseSof, TimeLimitStopsPhaseTwoAndKeepsTheStabilisingGain) {
 
 // The default number of starts is the depth's (sparse_sof.h, "starts"): K = 0 and 4 random
 // starts up to deep_max_states, K = 0 and 1 above; an explicit random_starts overrides both.
-// With a limit already past when phase 2 starts, each start's outcome is its phase-1 gain and
-// first sweep, which do not depend on how many starts follow (the start points are drawn in
-// order), so the choice over five starts is no higher than over the first two of them.
+// With a limit already past when phase 2 starts and one thread, each start's outcome (its
+// phase-1 gain and first sweep, or its stop in phase 1 once an earlier start is stable) does
+// not depend on how many starts follow (the start points are drawn in order), so the choice
+// over five starts is no higher than over the first two of them.
 TEST(SparseSof, TheDepthSetsTheDefaultNumberOfStarts) {
   const SparseLftPlant p = HeatPlant(30);
   auto run = [&](int random_starts, int deep_max_states, std::string* lines) {
