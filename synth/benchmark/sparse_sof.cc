@@ -441,7 +441,7 @@ class Start {
     double tracked_dense = kInf;
     if (!stable) {
       tracked_dense = DenseAbscissaValue(tracked).value;
-      if (!(tracked_dense > a)) x = tracked;
+      if (tracked_dense <= a) x = tracked;
     }
     if (TimeUp()) {
       time_limit_reached_ = true;
@@ -456,7 +456,7 @@ class Start {
         "evaluations, {:.1f} s{}",
         plant_.nx(), DenseAbscissaValue(x0).value, a, target_,
         stable ? "stable (argument principle)" : "NOT stable", evaluations_ - before, Seconds(td),
-        !stable && !(tracked_dense > a)
+        !stable && tracked_dense <= a
             ? fmt::format("; kept the tracked result (dense abscissa {:.6g})", tracked_dense)
             : ""));
     return x;
@@ -696,13 +696,14 @@ class Start {
   void Run(const Eigen::VectorXd& x0) {
     const auto t0 = std::chrono::steady_clock::now();
     x_ = Stabilise(x0);
-    if (Stable(x_)) some_start_stable_ = true;
     if (!Stable(x_)) {
       Progress("not stabilised: no phase 2");
       return;
     }
     AddFrequency(0.0);
     lti::SparseHinfNormResult s = Sweep(x_);
+    // Past the limit, the other starts' tracked phase 1 stops from now on (header, "time").
+    if (std::isfinite(s.norm)) some_start_stable_ = true;
     value_ = s.norm;  // the best sweep so far, at x_
     AddPeaks(s);
     // Each pass runs its rounds from the phase-1 gain: the second on the Omega that the first
@@ -766,7 +767,8 @@ class Start {
   double target_;
   int index_;
   double deadline_;  // on ClockSeconds' clock; +inf: no limit
-  // Set by every start whose phase 1 ends stable: past the limit, phase 1 of the others stops.
+  // Set by every start whose phase 1 ends stable with a finite first sweep: past the limit,
+  // the tracked phase 1 of the others stops.
   std::atomic<bool>& some_start_stable_;
   std::function<void(const std::string&)> progress_;
   int nu_, ny_;

@@ -39,9 +39,9 @@
 //            b +- |a| 2^k: T22 has a resonance of width about |a| there, which the log grid
 //            steps over (a stable pair at -0.05 +- 60j, made unstable by the gain, was counted
 //            Z = 0). A numerical test, not a proof: a winding between two samples that pass the
-//            chord test is not seen, nor a resonance of an eigenvalue that Arnoldi missed. The test is "stable" for
-//            Z = 0 and |K_ij| <= gain_bound. It decides +inf in f below and the reported
-//            stability above the dense certificate's threshold.
+//            chord test is not seen, nor a resonance of an eigenvalue that Arnoldi missed. The
+//            test is "stable" for Z = 0 and |K_ij| <= gain_bound. It decides +inf in f below
+//            and the reported stability above the dense certificate's threshold.
 //   starts:  start 0 is K = 0; starts 1..random_starts have K_ij = start_scale N(0, 1), drawn in
 //            order from one std::mt19937_64 seeded with `seed` (as SolveSof), so that start s
 //            does not depend on how many follow it. By default (random_starts < 0) the depth
@@ -112,14 +112,16 @@
 //            point is kept (not swept again where the round did not move). The limit is one
 //            budget per call: starts that wait for a thread get what is left of it. Phase 1's
 //            fallback on dense eigenvalues stops at the limit too (checked before each of its
-//            retries and each BFGS iteration), and so does the rest of phase 1 once some
-//            other start's phase 1 has ended stable (checked before each BFGS iteration, scan
-//            and retry; a generated plant of 3,025 states: start 1 stable after 39 s, start
-//            0's phase 1 still scanning for far eigenvalues 23 minutes later). The open loop,
-//            phase 1 while no start is stable, and the first sweep of phase 2 always run (a
-//            stabilising K is the first goal), and so do the choice and the final norm
-//            below (at 4,489 states one sweep takes about 10 s). Below the limit the result
-//            does not depend on it (the bytes of K are the same for every limit not reached).
+//            retries and each BFGS iteration), and so does the tracked phase 1 once some
+//            other start is stable with a finite first sweep (checked before each BFGS
+//            iteration, scan and retry, so a start can overrun the limit by one line search
+//            and one scan; a generated plant of 3,025 states: start 1 stable after 39 s,
+//            start 0's phase 1 still scanning for far eigenvalues 23 minutes later). The open
+//            loop, the tracked phase 1 while no start is stable, and the first sweep of phase
+//            2 always run (a stabilising K is the first goal), and so do the choice and the
+//            final norm below (at 4,489 states one sweep takes about 10 s). Below the limit
+//            the result does not depend on it (the bytes of K are the same for every limit
+//            not reached).
 //   result:  the start with the smallest kept sweep among the stable ones (lowest index
 //            on ties); its K gets lti::SparseHinfNorm with `final_norm` options: certified by
 //            the dense Hamiltonian (which also decides stability) up to
@@ -130,8 +132,10 @@
 //            axis): a lightly damped closed-loop pole's peak, narrower than the grid's spacing,
 //            is then sampled where the scan found the pole (on HF2D9, 3,481 states, the scan
 //            took the final step from 5 to 22 s, beside another job).
-// Starts run on `threads` threads, each independent; the choice reads them in index order, so
-// the bytes of K do not depend on the thread count (unless the time limit stops some start).
+// Starts run on `threads` threads, independent of each other below the time limit (past it, a
+// start's phase 1 reads whether another is stable, above); the choice reads them in index
+// order, so the bytes of K do not depend on the thread count (unless the time limit stops some
+// start).
 
 #include <Eigen/Dense>
 #include <complex>
@@ -217,9 +221,10 @@ struct SparseSofOptions {
   // Lanczos tolerance of the objective's sigma_max (the value is then exact to about its
   // square; the singular vectors, and so the gradient, to about it).
   double lanczos_tolerance = 1e-8;
-  // Wall seconds from the call after which phase 2 stops (header, "time"; > 0, inf: no
-  // limit). The default keeps a run within 10 minutes: the largest HF2D plants (4,489 states)
-  // take 5 minutes on two quiet cores, 10 beside another job of two threads.
+  // Wall seconds from the call after which phase 2 stops, and phase 1's fallback and, once
+  // another start is stable, its tracked BFGS (header, "time"; > 0, inf: no limit). The
+  // default keeps a run within 10 minutes: the largest HF2D plants (4,489 states) take 5
+  // minutes on two quiet cores, 10 beside another job of two threads.
   double time_limit_seconds = 480.0;
   // The clock of the limit: seconds, read once at the call's start and at every check, from
   // every start's thread at once (so it must be thread-safe). Null: std::chrono::steady_clock.
@@ -256,7 +261,7 @@ struct SparseSofResult {
   double shift = 0.0;               // sigma
   double objective = 0.0;           // the best start's max(f on Omega, last sweep)
   int best_start = 0;
-  bool time_limit_reached = false;  // time_limit_seconds stopped phase 2 of some start
+  bool time_limit_reached = false;  // time_limit_seconds stopped some start (phase 1 or 2)
   int evaluations = 0;              // objective evaluations (phases 1 and 2) over all starts
   // Sparse LU factorisations of jwI - A over all starts (sweeps and argument principle
   // included; the LUs of A - s I for Arnoldi and the scans are not counted).

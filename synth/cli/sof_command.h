@@ -20,8 +20,8 @@
 // by it) or, above its threshold, "norm_kind": "sampled lower bound" (a value of sigma_max
 // attained at peak_frequency; stability then by the argument principle, sparse_sof.h),
 // "open_loop_unstable", "closed_loop_unstable" (that count), "abscissa" (Arnoldi) and
-// "time_limit_reached". --time-limit S: the sparse path's phase 2 stops after S wall seconds per
-// plant (SparseSofOptions::time_limit_seconds, default 480; 0: no limit); an error with
+// "time_limit_reached". --time-limit S: the sparse path's search stops after S wall seconds per
+// plant (phase 2, and phase 1 where sparse_sof.h says) (SparseSofOptions::time_limit_seconds, default 480; 0: no limit); an error with
 // --path dense, which has no limit. --checkpoint FILE (the dense path and one plant only, else
 // an io::InputError): every evaluation is recorded in FILE, and a run on the same FILE replays
 // them and computes on from where the earlier run stopped, with the result of one run without a

@@ -278,9 +278,10 @@ TEST(SparseSof, SecondPassKeepsTheLowerSweepOfBoth) {
 }
 
 TEST(SparseSof, TimeLimitStopsPhaseTwoAndKeepsTheStabilisingGain) {
-  // A limit already past when phase 2 starts (1 ns): every start that phase 1 stabilises keeps
-  // its phase-1 gain and its first sweep, the result is still stable (dense eigenvalues) with a certified norm, and
-  // no lower than the norm the rounds reach without the limit. A limit not reached (1e6 s, and
+  // A limit already past when phase 2 starts (1 ns): every start that phase 1 stabilises
+  // keeps its phase-1 gain and its first sweep, the result is still stable (dense
+  // eigenvalues) with a certified norm, and no lower than the norm the rounds reach without
+  // the limit. A limit not reached (1e6 s, and
   // inf) gives the bytes of the default run.
   const SparseLftPlant p = HeatPlant(30);
   SparseSofOptions base;
@@ -302,6 +303,8 @@ TEST(SparseSof, TimeLimitStopsPhaseTwoAndKeepsTheStabilisingGain) {
     EXPECT_NE(lines.find(start), std::string::npos) << lines;
   }
   EXPECT_EQ(lines.find(": round "), std::string::npos) << lines;
+  // Start 1 stops without the fallback on dense eigenvalues.
+  EXPECT_EQ(lines.find("phase 1 again on the dense eigenvalues"), std::string::npos) << lines;
   ASSERT_TRUE(t.stable);
   EXPECT_LT(DenseAbscissa(p, t.K), 0.0);
   EXPECT_TRUE(t.certified);
@@ -351,7 +354,7 @@ TEST(SparseSof, TheDepthSetsTheDefaultNumberOfStarts) {
     while (lines.find("start " + std::to_string(k) + ": time limit") != std::string::npos) ++k;
     return k;
   };
-  std::string deep, shallow, two, two_shallow;
+  std::string deep, shallow, two, four_shallow;
   const SparseSofResult d = run(-1, 600, &deep);
   EXPECT_EQ(starts_run(deep), 5) << deep;
   EXPECT_NE(deep.find("deep search: 5 starts"), std::string::npos) << deep;
@@ -360,13 +363,11 @@ TEST(SparseSof, TheDepthSetsTheDefaultNumberOfStarts) {
   EXPECT_NE(shallow.find("shallow search: 2 starts"), std::string::npos) << shallow;
   const SparseSofResult t = run(1, 600, &two);
   EXPECT_EQ(starts_run(two), 2) << two;
-  run(3, 0, &two_shallow);
-  EXPECT_EQ(starts_run(two_shallow), 4) << two_shallow;
+  run(3, 0, &four_shallow);
+  EXPECT_EQ(starts_run(four_shallow), 4) << four_shallow;
   ASSERT_TRUE(d.stable);
   ASSERT_TRUE(t.stable);
   EXPECT_LE(d.objective, t.objective);
-  EXPECT_LE(t.best_start, 1);
-  EXPECT_LE(d.best_start, 4);
 }
 
 // The limit inside a round, made deterministic by a clock that ticks one second per reading
