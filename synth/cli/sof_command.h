@@ -21,11 +21,12 @@
 // attained at peak_frequency; stability then by the argument principle, sparse_sof.h),
 // "open_loop_unstable", "closed_loop_unstable" (that count), "abscissa" (Arnoldi) and
 // "time_limit_reached". --time-limit S: the sparse path's search stops after S wall seconds per
-// plant (phase 2, and phase 1 where sparse_sof.h says) (SparseSofOptions::time_limit_seconds, default 480; 0: no limit); an error with
-// --path dense, which has no limit. --checkpoint FILE (the dense path and one plant only, else
-// an io::InputError): every evaluation is recorded in FILE, and a run on the same FILE replays
-// them and computes on from where the earlier run stopped, with the result of one run without a
-// stop (synth/goals/evaluation_memo.h); a FILE of another plant or build is an io::InputError.
+// plant (phase 2, and phase 1 where sparse_sof.h says; SparseSofOptions::time_limit_seconds,
+// default 480; 0: no limit); an error with --path dense, which has no limit.
+// --checkpoint FILE (the dense path and one plant only, else an io::InputError): every
+// evaluation is recorded in FILE, and a run on the same FILE replays them and computes on from
+// where the earlier run stopped, with the result of one run without a stop
+// (synth/goals/evaluation_memo.h); a FILE of another plant or build is an io::InputError.
 
 #include <cstdint>
 #include <string>

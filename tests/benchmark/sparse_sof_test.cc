@@ -281,8 +281,7 @@ TEST(SparseSof, TimeLimitStopsPhaseTwoAndKeepsTheStabilisingGain) {
   // A limit already past when phase 2 starts (1 ns): every start that phase 1 stabilises
   // keeps its phase-1 gain and its first sweep, the result is still stable (dense
   // eigenvalues) with a certified norm, and no lower than the norm the rounds reach without
-  // the limit. A limit not reached (1e6 s, and
-  // inf) gives the bytes of the default run.
+  // the limit. A limit not reached (1e6 s, and inf) gives the bytes of the default run.
   const SparseLftPlant p = HeatPlant(30);
   SparseSofOptions base;
   base.random_starts = 1;
